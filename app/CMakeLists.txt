@@ -1,0 +1,8 @@
+add_library(ringtwist_app_lib atomic_write.cpp verify_command.cpp)
+add_library(ringtwist::app ALIAS ringtwist_app_lib)
+target_include_directories(ringtwist_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ringtwist_app_lib PUBLIC ringtwist::verify CLI11::CLI11
+                      nlohmann_json::nlohmann_json PRIVATE ringtwist::options)
+
+add_executable(ringtwist main.cpp)
+target_link_libraries(ringtwist PRIVATE ringtwist::app ringtwist::options)

@@ -1,0 +1,25 @@
+// ringtwist: piston rings in their grooves - twist, position and gas-flow areas.
+// Sign conventions (SPEC 2): z along the cylinder axis, positive toward the combustion
+// chamber; a positive twist lifts the ring's outer (liner-side) edge and lowers its inner edge.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "app/verify_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ringtwist - piston-ring twist, position and gas-flow areas (after Ejakov, 1998)"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  ringtwist::app::VerifyOptions verify_options;
+  ringtwist::app::add_verify_command(app, verify_options, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "ringtwist: error: " << e.what() << "\n";
+    return 2;
+  }
+  return exit_code;
+}

@@ -1,0 +1,164 @@
+#include "fea/rigid_body_check.hpp"
+
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "fea/assembly.hpp"
+#include "fea/error.hpp"
+
+namespace ringtwist::fea {
+
+namespace {
+// A singular value below this fraction of the largest counts as zero (the Gram matrix holds
+// its square, 1e-12, which is still well above round-off of a 6x6 eigen-decomposition).
+constexpr double kRelativeSingularTolerance = 1e-6;
+
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// Node displacement (u, theta) for generalised rigid coordinates q = [t, L*omega]:
+// u = t + omega x d, theta = omega, d = x - c.
+Eigen::Matrix<double, 6, 6> rigid_modes_at(const Eigen::Vector3d& d, double L) {
+  Eigen::Matrix<double, 6, 6> G = Eigen::Matrix<double, 6, 6>::Zero();
+  G.block<3, 3>(0, 0).setIdentity();
+  Eigen::Matrix3d cross_d;  // omega x d = -[d]x omega
+  cross_d << 0, d.z(), -d.y(), -d.z(), 0, d.x(), d.y(), -d.x(), 0;
+  G.block<3, 3>(0, 3) = cross_d / L;
+  G.block<3, 3>(3, 3) = Eigen::Matrix3d::Identity() / L;
+  return G;
+}
+
+std::string vec(const Eigen::Vector3d& v) {
+  std::ostringstream s;
+  auto clean = [](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; };
+  s << "(" << clean(v.x()) << ", " << clean(v.y()) << ", " << clean(v.z()) << ")";
+  return s.str();
+}
+}  // namespace
+
+RigidBodyCheck::RigidBodyCheck(const Model& model) {
+  const int nn = model.node_count();
+  std::vector<int> parent(nn);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto join = [&](int a, int b) { parent[find_root(parent, a)] = find_root(parent, b); };
+  for (const Beam& b : model.beams()) join(b.node_i, b.node_j);
+  for (const RigidLink& l : model.rigid_links()) join(l.master, l.slave);
+
+  std::vector<int> comp_of(nn, -1);
+  std::vector<int> root_comp(nn, -1);
+  for (int i = 0; i < nn; ++i) {
+    const int r = find_root(parent, i);
+    if (root_comp[r] < 0) {
+      root_comp[r] = static_cast<int>(components_.size());
+      components_.push_back(Component{});
+      components_.back().first_node = i;
+    }
+    comp_of[i] = root_comp[r];
+    Component& c = components_[comp_of[i]];
+    c.centroid += model.node(i);
+    c.node_count += 1;
+    c.last_node = i;
+  }
+  for (Component& c : components_) c.centroid /= c.node_count;
+  for (int i = 0; i < nn; ++i) {
+    Component& c = components_[comp_of[i]];
+    c.length_scale_m = std::max(c.length_scale_m, (model.node(i) - c.centroid).norm());
+  }
+  for (Component& c : components_)
+    if (!(c.length_scale_m > 0.0)) c.length_scale_m = 1.0;
+
+  for (const Restraint& r : model.restraints()) {
+    Component& c = components_[comp_of[r.node]];
+    const Eigen::Matrix<double, 6, 1> row =
+        rigid_modes_at(model.node(r.node) - c.centroid, c.length_scale_m)
+            .row(static_cast<int>(r.dof)).transpose();
+    c.fixed_gram += row * row.transpose();
+  }
+  for (const Spring& s : model.springs()) {
+    const Component& c = components_[comp_of[s.node]];
+    spring_component_.push_back(comp_of[s.node]);
+    spring_rows_.push_back(
+        (spring_kinematic_row(s).transpose() *
+         rigid_modes_at(model.node(s.node) - c.centroid, c.length_scale_m)).transpose());
+    spring_is_linear_.push_back(s.kind == SpringKind::Linear ? 1 : 0);
+  }
+}
+
+std::vector<FreeMotion> RigidBodyCheck::free_motions(const std::vector<char>& spring_acts) const {
+  std::vector<Eigen::Matrix<double, 6, 6>> gram;
+  gram.reserve(components_.size());
+  for (const Component& c : components_) gram.push_back(c.fixed_gram);
+  for (std::size_t s = 0; s < spring_rows_.size(); ++s) {
+    const bool acts = spring_is_linear_[s] || (s < spring_acts.size() && spring_acts[s]);
+    if (acts) gram[spring_component_[s]] += spring_rows_[s] * spring_rows_[s].transpose();
+  }
+  std::vector<FreeMotion> out;
+  for (std::size_t ci = 0; ci < components_.size(); ++ci) {
+    const Component& c = components_[ci];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(gram[ci]);
+    const Eigen::Matrix<double, 6, 1> lam = eig.eigenvalues();
+    const double lam_max = std::max(lam.maxCoeff(), 0.0);
+    const double thresh = kRelativeSingularTolerance * kRelativeSingularTolerance * lam_max;
+    std::vector<Eigen::Matrix<double, 6, 1>> null;
+    for (int k = 0; k < 6; ++k)
+      if (lam[k] <= thresh || lam_max == 0.0) null.push_back(eig.eigenvectors().col(k));
+    if (null.empty()) continue;
+    // Prefer canonical motions (translations along / rotations about the global axes through
+    // the part's centroid) when they lie in the null space; then the rest of the basis.
+    Eigen::MatrixXd N(6, static_cast<int>(null.size()));
+    for (int k = 0; k < N.cols(); ++k) N.col(k) = null[k];
+    std::vector<Eigen::Matrix<double, 6, 1>> chosen;
+    for (int k = 0; k < 6 && static_cast<int>(chosen.size()) < N.cols(); ++k) {
+      const Eigen::Matrix<double, 6, 1> e = Eigen::Matrix<double, 6, 1>::Unit(k);
+      if ((N * (N.transpose() * e) - e).norm() < 1e-6) chosen.push_back(e);
+    }
+    for (int k = 0; k < N.cols() && static_cast<int>(chosen.size()) < N.cols(); ++k) {
+      Eigen::Matrix<double, 6, 1> v = N.col(k);
+      for (const auto& w : chosen) v -= w.dot(v) * w;
+      if (v.norm() > 1e-6) chosen.push_back(v.normalized());
+    }
+    for (const auto& q : chosen) {
+      FreeMotion m;
+      m.component = static_cast<int>(ci);
+      m.translation = q.head<3>();
+      m.rotation = q.tail<3>() / c.length_scale_m;
+      const double w2 = m.rotation.squaredNorm();
+      std::string what;
+      if (q.tail<3>().norm() < 1e-9) {
+        m.axis_point = c.centroid;
+        what = "translation along " + vec(m.translation.normalized());
+      } else {
+        // Point on the screw axis: p = c + (omega x t)/|omega|^2.
+        m.axis_point = c.centroid + m.rotation.cross(m.translation) / w2;
+        what = "rotation about axis " + vec(m.rotation.normalized()) + " through " +
+               vec(m.axis_point) + " m";
+        const double pitch = m.translation.dot(m.rotation) / w2;
+        if (std::abs(pitch) > 1e-9 * c.length_scale_m) what += " with axial slide (screw)";
+      }
+      const std::string nodes = c.node_count == 1
+                                    ? "node " + std::to_string(c.first_node)
+                                    : std::to_string(c.node_count) + " nodes (" +
+                                          std::to_string(c.first_node) + " .. " +
+                                          std::to_string(c.last_node) + ")";
+      m.description = what + " of the part made of " + nodes;
+      out.push_back(m);
+    }
+  }
+  return out;
+}
+
+void RigidBodyCheck::throw_if_mechanism(const std::vector<char>& spring_acts,
+                                        const std::string& context) const {
+  const std::vector<FreeMotion> free = free_motions(spring_acts);
+  if (free.empty()) return;
+  std::string msg = "the model is a mechanism: " + std::to_string(free.size()) +
+                    " rigid-body motion(s) are not restrained";
+  if (!context.empty()) msg += " " + context;
+  for (const FreeMotion& f : free) msg += "\n  - free " + f.description;
+  throw MechanismError(msg);
+}
+
+}  // namespace ringtwist::fea
