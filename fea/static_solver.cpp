@@ -32,7 +32,6 @@ StaticSolver::StaticSolver(Model model, ContactOptions options)
   if (!(options_.penetration_tolerance_m >= 0.0))
     throw ModelError("contact: penetration tolerance must be >= 0 m");
   const int n = dofs_.reduced_size();
-  if (n == 0) throw ModelError("model has no free degrees of freedom");
   K_full_ = assemble_beam_stiffness(model_);
   const SparseMatrix Tt = dofs_.T().transpose();
   const SparseMatrix K_red = Tt * K_full_ * dofs_.T();
@@ -90,7 +89,7 @@ StaticSolver::StaticSolver(Model model, ContactOptions options)
         if (a.index() <= b.index())
           d.entries.emplace_back(value_index(a.index(), b.index()), a.value() * b.value());
   }
-  factor_.analyze(K_pattern_);
+  if (n > 0) factor_.analyze(K_pattern_);
 }
 
 Solution StaticSolver::solve() { return solve(model_.load_vector()); }
@@ -194,9 +193,19 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load, const std::vector
   }
   for (std::size_t s = 0; s < ns; ++s)
     if (!springs_[s].compression_only) active[s] = 1;
+  // A start that leaves the model floating begins instead with every spring closed; the
+  // iteration then opens those that pull.
+  if (!rigid_.free_motions(active).empty())
+    for (int s : compression_only_) active[s] = 1;
 
   const double tol = options_.penetration_tolerance_m;
   ContactReport report;
+  if (dofs_.reduced_size() == 0) {  // everything prescribed: contact follows from u0 alone
+    const Eigen::VectorXd p = penetrations(Eigen::VectorXd());
+    for (int s : compression_only_) active[s] = p[s] > tol ? 1 : 0;
+    report.converged = true;
+    return finish(Eigen::VectorXd(), full_load, active, std::move(report));
+  }
   std::set<std::vector<char>> visited;
   bool one_at_a_time = false;
   Eigen::VectorXd u_red, p;
@@ -220,7 +229,31 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load, const std::vector
     if (flips.empty()) { report.converged = true; break; }
     visited.insert(active);
     if (one_at_a_time) flips.assign(1, worst);
-    for (int s : flips) active[s] = active[s] ? 0 : 1;
+    std::vector<char> trial = active;
+    for (int s : flips) trial[s] = trial[s] ? 0 : 1;
+    if (!rigid_.free_motions(trial).empty()) {
+      // Opening all pulling springs at once would let the model float: close the
+      // penetrating ones first, else open only the one that pulls hardest. If even that
+      // floats, the load lifts the model off its supports.
+      trial = active;
+      bool any_add = false;
+      for (int s : flips)
+        if (!active[s]) { trial[s] = 1; any_add = true; }
+      if (!any_add) {
+        const int open_count = static_cast<int>(flips.size());
+        int closed_count = 0;
+        for (int s : compression_only_) closed_count += active[s] ? 1 : 0;
+        int hardest = -1;
+        for (int s : flips)
+          if (hardest < 0 || p[s] < p[hardest]) hardest = s;
+        if (open_count < closed_count) trial[hardest] = 0;
+        else trial = std::vector<char>(active.size(), 0);  // every contact pulls
+        rigid_.throw_if_mechanism(trial, "when the pulling compression-only springs open: the load "
+                                         "lifts the model off its supports " +
+                                             count_text(trial, compression_only_));
+      }
+    }
+    active = std::move(trial);
     if (visited.count(active)) {
       report.cycling_detected = true;
       if (one_at_a_time)
@@ -230,8 +263,6 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load, const std::vector
                            std::to_string(worst));
       one_at_a_time = true;
       visited.clear();
-      for (int s : flips) active[s] = active[s] ? 0 : 1;  // undo, then change only the worst
-      active[worst] = active[worst] ? 0 : 1;
     }
   }
   if (!report.converged)
@@ -239,6 +270,13 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load, const std::vector
                        " iterations " + count_text(active, compression_only_) +
                        "; raise max_iterations or check the load and gaps");
 
+  return finish(u_red, full_load, active, std::move(report));
+}
+
+Solution StaticSolver::finish(const Eigen::VectorXd& u_red, const Eigen::VectorXd& full_load,
+                              const std::vector<char>& active, ContactReport report) {
+  const std::size_t ns = springs_.size();
+  const Eigen::VectorXd p = penetrations(u_red);
   Solution sol;
   sol.displacement = dofs_.expand(u_red);
   sol.spring_force_N.assign(ns, 0.0);

@@ -95,6 +95,9 @@ class StaticSolver {
   void refactorize(const std::vector<char>& active, ContactReport& report);
   [[nodiscard]] Eigen::VectorXd rhs(const Eigen::VectorXd& full_load, const std::vector<char>& active) const;
   [[nodiscard]] Eigen::VectorXd penetrations(const Eigen::VectorXd& u_reduced) const;
+  /// Spring forces, contact report and residual check for a converged reduced solution.
+  Solution finish(const Eigen::VectorXd& u_reduced, const Eigen::VectorXd& full_load,
+                  const std::vector<char>& active, ContactReport report);
 
   Model model_;
   ContactOptions options_;

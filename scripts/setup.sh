@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package ringtwist needs (run as root on a fresh machine; a no-op
+# when everything is already installed). Called by scripts/main.sh and scripts/test.sh.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev          # dense and sparse matrices
+  libsuitesparse-dev     # CHOLMOD sparse Cholesky with rank update/downdate
+  libtomlplusplus-dev    # TOML case files
+  libcli11-dev           # command line
+  nlohmann-json3-dev     # JSON results
+  libvtk9-dev libosmesa6-dev  # headless rendering and VTK XML files (viz/)
+  libsundials-dev        # CVODE stiff integrator (ringgas/)
+  libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  SUDO=""
+  if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

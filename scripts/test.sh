@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds and runs the whole test suite.
+#   scripts/test.sh              Release build in build/, all tests
+#   scripts/test.sh --werror     the same with warnings as errors (CI)
+#   scripts/test.sh --sanitize   AddressSanitizer + UBSan build in build-asan/ (CI)
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+bash "$root/scripts/setup.sh"
+build="$root/build"
+args=()
+case "${1:-}" in
+  --werror) args=(-DRINGTWIST_WERROR=ON) ;;
+  --sanitize)
+    build="$root/build-asan"
+    args=(-DRINGTWIST_SANITIZE=ON -DRINGTWIST_WERROR=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+          -DRINGTWIST_BUILD_BENCH=OFF)
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+    ;;
+  "") ;;
+  *) echo "usage: scripts/test.sh [--werror|--sanitize]" >&2; exit 2 ;;
+esac
+bash "$root/scripts/build.sh" "$build" "${args[@]}"
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)"

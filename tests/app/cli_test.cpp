@@ -1,0 +1,56 @@
+// End-to-end runs of the ringtwist command line.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <string>
+
+#include "test_paths.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& args) {
+  const std::string cmd = std::string(ringtwist::test::kRingtwistExe) + " " + args + " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("ringtwist_cli_" + name + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+TEST(Cli, VerifyWritesAllPassingCasesAsJson) {
+  const fs::path dir = temp_dir("verify");
+  const fs::path json = dir / "v.json";
+  ASSERT_EQ(run("verify --json " + json.string()), 0);
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_TRUE(j.contains("cases"));
+  ASSERT_GE(j["cases"].size(), 20u);
+  for (const auto& c : j["cases"]) {
+    for (const char* key : {"name", "quantity", "fe", "theory", "rel_error", "tolerance", "pass"})
+      EXPECT_TRUE(c.contains(key)) << key;
+    EXPECT_TRUE(c["pass"].get<bool>()) << c["name"];
+    EXPECT_LE(c["rel_error"].get<double>(), c["tolerance"].get<double>());
+  }
+  // Only the result file is left behind (the temporary file was renamed).
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
+  fs::remove_all(dir);
+}
+
+TEST(Cli, UnknownCommandOrOptionFails) {
+  EXPECT_NE(run("no-such-command"), 0);
+  EXPECT_NE(run("verify --no-such-option"), 0);
+  EXPECT_NE(run(""), 0);
+}
+
+}  // namespace

@@ -1,0 +1,6 @@
+ringtwist_test(fea_beam_element_test beam_element_test.cpp LIBS ringtwist::fea)
+ringtwist_test(fea_static_solver_test static_solver_test.cpp LIBS ringtwist::fea)
+ringtwist_test(fea_contact_test contact_test.cpp LIBS ringtwist::fea)
+ringtwist_test(fea_rigid_link_test rigid_link_test.cpp LIBS ringtwist::fea)
+ringtwist_test(fea_rigid_body_check_test rigid_body_check_test.cpp LIBS ringtwist::fea)
+ringtwist_test(fea_principal_axes_test principal_axes_test.cpp LIBS ringtwist::fea)
