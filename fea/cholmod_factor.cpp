@@ -48,7 +48,9 @@ cholmod_sparse view(const Sparse& A, int stype) {
 }  // namespace
 
 CholmodFactor::CholmodFactor(Kind kind) : impl_(std::make_unique<Impl>()) {
-  impl_->common.supernodal = kind == Kind::Simplicial ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
+  impl_->common.supernodal = kind == Kind::Simplicial   ? CHOLMOD_SIMPLICIAL
+                             : kind == Kind::Supernodal ? CHOLMOD_SUPERNODAL
+                                                        : CHOLMOD_AUTO;
   impl_->common.final_ll = false;
 }
 CholmodFactor::~CholmodFactor() = default;
@@ -56,6 +58,8 @@ CholmodFactor::CholmodFactor(CholmodFactor&&) noexcept = default;
 CholmodFactor& CholmodFactor::operator=(CholmodFactor&&) noexcept = default;
 
 bool CholmodFactor::has_factor() const { return impl_ && impl_->L != nullptr; }
+
+bool CholmodFactor::is_supernodal() const { return has_factor() && impl_->L->is_super; }
 
 void CholmodFactor::analyze(const Sparse& upper) {
   if (upper.rows() != upper.cols()) throw SolverError("internal: matrix to factorise is not square");

@@ -14,8 +14,9 @@ namespace ringtwist::fea {
 class CholmodFactor {
  public:
   enum class Kind {
+    Auto,        ///< CHOLMOD chooses from the analysis (flops per nonzero of L)
     Simplicial,  ///< LDL'; rank updates are cheap (no conversion)
-    Supernodal,  ///< LL' with BLAS-3 supernodes; fastest for large frames
+    Supernodal,  ///< LL' with BLAS-3 supernodes; fastest for large, wide-front frames
   };
 
   /// Outcome of a numeric factorisation.
@@ -24,7 +25,7 @@ class CholmodFactor {
     int failed_column = -1;  ///< ORIGINAL row/column index where positivity failed
   };
 
-  explicit CholmodFactor(Kind kind = Kind::Simplicial);
+  explicit CholmodFactor(Kind kind = Kind::Auto);
   ~CholmodFactor();
   CholmodFactor(const CholmodFactor&) = delete;
   CholmodFactor& operator=(const CholmodFactor&) = delete;
@@ -43,6 +44,8 @@ class CholmodFactor {
   bool update(const Eigen::SparseMatrix<double, Eigen::ColMajor, int>& C, bool add);
 
   [[nodiscard]] int size() const { return n_; }
+  /// True if the analysed factor is supernodal (rank updates would convert it).
+  [[nodiscard]] bool is_supernodal() const;
   [[nodiscard]] bool analyzed() const { return n_ >= 0 && has_factor(); }
   /// Fill-reducing permutation: row k of the factor is original row perm[k].
   [[nodiscard]] std::vector<int> permutation() const;

@@ -140,7 +140,7 @@ void StaticSolver::prepare_factor(const std::vector<char>& active, ContactReport
       if (!active[s] && factored_set_[s]) removed.push_back(s);
     }
   const int changes = static_cast<int>(added.size() + removed.size());
-  if (!factor_valid_ || changes > options_.max_update_rank ||
+  if (!factor_valid_ || factor_.is_supernodal() || changes > options_.max_update_rank ||
       updates_since_refactor_ + changes > options_.refactor_after_updates) {
     refactorize(active, report);
     return;

@@ -31,12 +31,13 @@ struct ContactOptions {
   double penetration_tolerance_m = 1e-12;
   int max_iterations = 200;
   /// Active-set changes up to this many springs use a rank update of the factor; more
-  /// refactorise (measured in bench/fea_bench: on a chain-like ring an update of r springs
-  /// costs about r/6 of a refactorisation).
+  /// refactorise. Only for a simplicial factor (a supernodal one always refactorises).
   int max_update_rank = 6;
   /// Refactorise after this many accumulated rank-1 updates, to bound round-off drift.
   int refactor_after_updates = 200;
-  CholmodFactor::Kind factor_kind = CholmodFactor::Kind::Simplicial;
+  /// Auto lets CHOLMOD pick: simplicial for chain-like models such as the ring (cheap rank
+  /// updates), supernodal (BLAS-3) for wide-front frames.
+  CholmodFactor::Kind factor_kind = CholmodFactor::Kind::Auto;
 };
 
 struct ContactReport {

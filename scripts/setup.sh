@@ -7,6 +7,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev          # dense and sparse matrices
   libsuitesparse-dev     # CHOLMOD sparse Cholesky with rank update/downdate
+  libopenblas0-pthread   # optimised BLAS for CHOLMOD's supernodal factorisation (~10x netlib)
   libtomlplusplus-dev    # TOML case files
   libcli11-dev           # command line
   nlohmann-json3-dev     # JSON results
