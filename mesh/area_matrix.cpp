@@ -1,0 +1,82 @@
+#include "mesh/area_matrix.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "mesh/ring_model.hpp"
+
+namespace ringtwist::mesh {
+
+namespace {
+// Solves rows [row_begin, row_end) of the grid with one model, warm-starting each load case
+// from the previous one.
+void sweep_rows(const RingCase& c, int row_begin, int row_end, AreaMatrices& out,
+                std::atomic<int>& done, const ProgressFn& progress, long& iterations) {
+  RingModel model(c);
+  const int nm = static_cast<int>(c.twisting_moment_grid_Nm.size());
+  const int total = static_cast<int>(c.axial_force_grid_N.size()) * nm;
+  std::vector<char> state = model.inserted().active;
+  for (int i = row_begin; i < row_end; ++i) {
+    const bool forward = (i - row_begin) % 2 == 0;
+    for (int k = 0; k < nm; ++k) {
+      const int j = forward ? k : nm - 1 - k;
+      const RingPosition p = model.solve(c.axial_force_grid_N[i], c.twisting_moment_grid_Nm[j], &state);
+      out.area_above_m2[i][j] = p.area_above_m2;
+      out.area_below_m2[i][j] = p.area_below_m2;
+      out.floating[i][j] = p.floating ? 1 : 0;
+      iterations += p.contact_iterations;
+      state = p.active;
+      const int d = ++done;
+      if (progress) progress(d, total);
+    }
+  }
+}
+}  // namespace
+
+AreaMatrices compute_area_matrices(const RingCase& c, int threads, const ProgressFn& progress) {
+  validate(c);
+  const int nf = static_cast<int>(c.axial_force_grid_N.size());
+  const int nm = static_cast<int>(c.twisting_moment_grid_Nm.size());
+  AreaMatrices out;
+  out.axial_force_N = c.axial_force_grid_N;
+  out.twisting_moment_Nm = c.twisting_moment_grid_Nm;
+  out.area_above_m2.assign(nf, std::vector<double>(nm, 0.0));
+  out.area_below_m2.assign(nf, std::vector<double>(nm, 0.0));
+  out.floating.assign(nf, std::vector<char>(nm, 0));
+  {
+    const RingModel probe(c);  // geometry facts (and early, single-threaded input errors)
+    out.side_clearance_m = probe.side_clearance();
+    const double r_inner_top = probe.inner_radius_m() + probe.section().inner_top.x();
+    out.throat_circumference_m = 2.0 * probe.theta_end_rad() * r_inner_top;
+    double mean = 0.0;
+    const auto& w = probe.weights();
+    const auto& s = probe.inserted().sections;
+    for (std::size_t i = 0; i < s.size(); ++i) mean += w[i] * s[i].twist_rad;
+    out.static_twist_mean_rad = mean / probe.theta_end_rad();
+  }
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min(threads, nf);
+  std::atomic<int> done{0};
+  std::vector<long> iterations(threads, 0);
+  std::vector<std::exception_ptr> errors(threads);
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) {
+    const int b = nf * t / threads, e = nf * (t + 1) / threads;
+    pool.emplace_back([&, t, b, e] {
+      try {
+        sweep_rows(c, b, e, out, done, progress, iterations[t]);
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    });
+  }
+  for (std::thread& th : pool) th.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (long it : iterations) out.contact_iterations += it;
+  return out;
+}
+
+}  // namespace ringtwist::mesh

@@ -1,0 +1,116 @@
+#include "mesh/cross_section.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace ringtwist::mesh {
+
+namespace {
+[[noreturn]] void bad(const std::string& field, const std::string& range, double value) {
+  throw std::invalid_argument(field + " = " + std::to_string(value) + " is out of range: " + range);
+}
+
+// Outer face from bottom to top (excluding nothing): returns the points and sets the corners.
+std::vector<Point2> outer_face(const SectionShape& s, CrossSection& c) {
+  const double b = s.radial_width_m, h = s.height_m;
+  std::vector<Point2> pts;
+  switch (s.face.shape) {
+    case FaceShape::Flat:
+      pts = {{b, 0.0}, {b, h}};
+      c.liner_contact = {b, 0.5 * h};
+      break;
+    case FaceShape::Taper: {
+      const double a = s.face.taper_angle_rad;
+      if (!(a > 0.0) || !(a < 0.2)) bad("face.taper_angle", "(0, 0.2) rad (about 11 degrees)", a);
+      const double recess = h * std::tan(a);
+      pts = {{b, 0.0}, {b - recess, h}};
+      c.liner_contact = {b, 0.0};
+      break;
+    }
+    case FaceShape::Barrel: {
+      const double drop = s.face.barrel_drop_m;
+      if (!(drop > 0.0) || !(drop < 0.25 * b)) bad("face.barrel_drop", "(0, radial width / 4)", drop);
+      const double za = s.face.barrel_apex_height_m < 0.0 ? 0.5 * h : s.face.barrel_apex_height_m;
+      if (!(za > 0.0) || !(za < h)) bad("face.barrel_apex_height", "(0, height)", za);
+      // Arc radius from the centred-apex drop: rho = ((h/2)^2 + drop^2) / (2 drop).
+      const double rho = (0.25 * h * h + drop * drop) / (2.0 * drop);
+      if (rho < std::max(za, h - za)) bad("face.barrel_drop", "a drop giving an arc radius > apex offset", drop);
+      const int n = std::max(4, s.face.barrel_segments);
+      for (int i = 0; i <= n; ++i) {
+        const double z = h * i / n;
+        const double dz = z - za;
+        pts.emplace_back(b - (rho - std::sqrt(rho * rho - dz * dz)), z);
+      }
+      c.liner_contact = {b, za};
+      break;
+    }
+  }
+  c.outer_bottom = pts.front();
+  c.outer_top = pts.back();
+  return pts;
+}
+}  // namespace
+
+CrossSection make_cross_section(const SectionShape& s) {
+  const double b = s.radial_width_m, h = s.height_m;
+  if (!(b > 0.0) || !std::isfinite(b)) bad("radial_width", "> 0", b);
+  if (!(h > 0.0) || !std::isfinite(h)) bad("height", "> 0", h);
+  CrossSection c;
+  c.radial_width_m = b;
+  c.height_m = h;
+  const std::vector<Point2> face = outer_face(s, c);
+  const InnerFeature& f = s.inner;
+  if (f.kind != InnerFeatureKind::None) {
+    const double face_min_r = std::min(c.outer_top.x(), c.outer_bottom.x());
+    if (!(f.width_m > 0.0) || !(f.width_m < 0.9 * face_min_r)) bad("inner.width", "(0, 0.9 x flank width)", f.width_m);
+    if (!(f.depth_m > 0.0) || !(f.depth_m < 0.9 * h)) bad("inner.depth", "(0, 0.9 x height)", f.depth_m);
+  }
+  const double w = f.width_m, d = f.depth_m;
+  const bool bottom = f.kind != InnerFeatureKind::None && f.side == Side::Bottom;
+  const bool top = f.kind != InnerFeatureKind::None && f.side == Side::Top;
+
+  std::vector<Point2> p;
+  // Bottom face, starting at the inner-bottom flank corner.
+  c.inner_bottom = bottom ? Point2(w, 0.0) : Point2(0.0, 0.0);
+  p.push_back(c.inner_bottom);
+  for (const Point2& q : face) p.push_back(q);
+  c.inner_top = top ? Point2(w, h) : Point2(0.0, h);
+  p.push_back(c.inner_top);
+  if (top) {
+    if (f.kind == InnerFeatureKind::Step) p.emplace_back(w, h - d);
+    p.emplace_back(0.0, h - d);
+  }
+  if (bottom) {
+    p.emplace_back(0.0, d);
+    if (f.kind == InnerFeatureKind::Step) p.emplace_back(w, d);
+  }
+  return cross_section_from_polygon(p, c.outer_top, c.outer_bottom, c.inner_top, c.inner_bottom,
+                                    c.liner_contact);
+}
+
+CrossSection cross_section_from_polygon(std::vector<Point2> ccw, const Point2& outer_top,
+                                        const Point2& outer_bottom, const Point2& inner_top,
+                                        const Point2& inner_bottom, const Point2& liner_contact) {
+  if (ccw.size() < 3) throw std::invalid_argument("section polygon needs at least 3 vertices");
+  for (const Point2& q : ccw)
+    if (!q.allFinite()) throw std::invalid_argument("section polygon has a non-finite vertex");
+  if (is_self_intersecting(ccw))
+    throw std::invalid_argument("section polygon is self-intersecting (or has a repeated vertex)");
+  if (signed_area(ccw) <= 0.0)
+    throw std::invalid_argument("section polygon must be counter-clockwise in (r, z) with positive area");
+  CrossSection c;
+  c.polygon = std::move(ccw);
+  c.outer_top = outer_top;
+  c.outer_bottom = outer_bottom;
+  c.inner_top = inner_top;
+  c.inner_bottom = inner_bottom;
+  c.liner_contact = liner_contact;
+  double rmax = 0, zmax = 0;
+  for (const Point2& q : c.polygon) { rmax = std::max(rmax, q.x()); zmax = std::max(zmax, q.y()); }
+  c.radial_width_m = rmax;
+  c.height_m = zmax;
+  return c;
+}
+
+}  // namespace ringtwist::mesh

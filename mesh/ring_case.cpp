@@ -1,0 +1,95 @@
+#include "mesh/ring_case.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "mesh/polygon.hpp"
+
+namespace ringtwist::mesh {
+
+namespace {
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+void require(bool ok, const std::string& field, const std::string& message) {
+  if (!ok) throw CaseError(field, message);
+}
+void check_grid(const std::vector<double>& g, const std::string& field) {
+  require(g.size() >= 2, field, "the grid needs at least 2 points, got " + std::to_string(g.size()));
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    require(std::isfinite(g[i]), field, "grid values must be finite");
+    if (i > 0) require(g[i] > g[i - 1], field, "grid values must increase strictly");
+  }
+}
+}  // namespace
+
+double side_clearance_m(const RingCase& c) { return c.groove.height_m - c.section.height_m; }
+
+void validate(const RingCase& c) {
+  const SectionShape& s = c.section;
+  require(s.radial_width_m > 0 && s.radial_width_m < 0.5 * c.bore_diameter_m, "ring.radial_width_mm",
+          "must be in (0, bore radius), got " + num(s.radial_width_m * 1e3) + " mm");
+  require(s.height_m > 0, "ring.height_mm", "must be > 0, got " + num(s.height_m * 1e3) + " mm");
+  require(c.bore_diameter_m > 0 && std::isfinite(c.bore_diameter_m), "bore.diameter_mm",
+          "must be > 0, got " + num(c.bore_diameter_m * 1e3) + " mm");
+  require(c.groove.height_m > s.height_m, "groove.height_mm",
+          "the groove (" + num(c.groove.height_m * 1e3) + " mm) must be higher than the ring (ring.height_mm = " +
+              num(s.height_m * 1e3) + " mm)");
+  require(c.groove.height_m < 2.0 * s.height_m, "groove.height_mm",
+          "must be less than twice the ring height (a side clearance below the ring height), got " +
+              num(c.groove.height_m * 1e3) + " mm");
+  require(c.groove.root_diameter_m > 0 && c.groove.root_diameter_m < c.bore_diameter_m - 2.0 * s.radial_width_m,
+          "groove.root_diameter_mm",
+          "must be in (0, bore - 2 x radial width = " + num((c.bore_diameter_m - 2 * s.radial_width_m) * 1e3) +
+              ") mm so that the ring clears the groove root, got " + num(c.groove.root_diameter_m * 1e3) + " mm");
+  for (const auto& [tilt, field] : {std::pair{c.groove.upper_flank_tilt_rad, "groove.upper_flank_tilt_deg"},
+                                    std::pair{c.groove.lower_flank_tilt_rad, "groove.lower_flank_tilt_deg"}})
+    require(std::abs(tilt) < 0.05, field, "must be within +- 2.86 deg (0.05 rad), got " + num(tilt * 180 / std::numbers::pi) + " deg");
+  require(c.end_gap_m >= 0 && c.end_gap_m < 0.05 * std::numbers::pi * c.bore_diameter_m, "ring.end_gap_mm",
+          "must be in [0, 5 % of the circumference), got " + num(c.end_gap_m * 1e3) + " mm");
+  require(std::isfinite(c.tangential_force_N) && c.tangential_force_N >= 0, "tension.tangential_force_N",
+          "must be >= 0, got " + num(c.tangential_force_N));
+  try {
+    fea::validate(c.material, "material");
+  } catch (const std::exception& e) {
+    const std::string m = e.what();
+    const std::string field = m.find("Young") != std::string::npos   ? "material.youngs_modulus_GPa"
+                              : m.find("Poisson") != std::string::npos ? "material.poisson_ratio"
+                                                                       : "material.density_kg_m3";
+    throw CaseError(field, m);
+  }
+  const RingModelOptions& o = c.model;
+  require(o.sections >= 3 && o.sections <= 20000, "model.sections", "must be in [3, 20000], got " + std::to_string(o.sections));
+  require(o.gap_grading >= 1.0 && o.gap_grading <= 100.0, "model.gap_grading", "must be in [1, 100], got " + num(o.gap_grading));
+  require(o.tie_stiffness_factor >= 1.0 && o.tie_stiffness_factor <= 1e8, "model.tie_stiffness_factor",
+          "must be in [1, 1e8], got " + num(o.tie_stiffness_factor));
+  require(o.contact_stiffness_N_per_m2 >= 1e6 && o.contact_stiffness_N_per_m2 <= 1e16,
+          "model.contact_stiffness_N_per_m2", "must be in [1e6, 1e16], got " + num(o.contact_stiffness_N_per_m2));
+  require(o.soft_support_force_N > 0 && o.soft_support_force_N <= 1.0, "model.soft_support_force_N",
+          "must be in (0, 1] N, got " + num(o.soft_support_force_N));
+  check_grid(c.axial_force_grid_N, "areas.axial_force_N");
+  check_grid(c.twisting_moment_grid_Nm, "areas.twisting_moment_Nm");
+}
+
+void set_default_grid(RingCase& c, int points) {
+  // Moment that twists a closed ring uniformly by d_gr / b (SPEC 6.2: phi = m R^2/(E I_rr),
+  // total M = 2 pi R m); I_rr of the bounding rectangle is enough for a default range.
+  const double b = c.section.radial_width_m, h = c.section.height_m;
+  const double R = 0.5 * c.bore_diameter_m - 0.5 * b;
+  const double I_rr = b * h * h * h / 12.0;
+  const double phi = side_clearance_m(c) / b;
+  const double M_twist = 2.0 * std::numbers::pi * c.material.youngs_modulus_Pa * I_rr * phi / R;
+  const double M_max = 3.0 * M_twist, F_max = M_max / b;
+  c.axial_force_grid_N.resize(points);
+  c.twisting_moment_grid_Nm.resize(points);
+  for (int i = 0; i < points; ++i) {
+    const double s = -1.0 + 2.0 * i / (points - 1);
+    c.axial_force_grid_N[i] = s * F_max;
+    c.twisting_moment_grid_Nm[i] = s * M_max;
+  }
+}
+
+}  // namespace ringtwist::mesh

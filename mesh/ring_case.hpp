@@ -1,0 +1,75 @@
+#pragma once
+// Everything that defines one ring in its groove, in SI units (the TOML parser converts).
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "fea/material.hpp"
+#include "fea/model.hpp"
+#include "mesh/cross_section.hpp"
+
+namespace ringtwist::mesh {
+
+/// An input error tied to a case-file field (dotted TOML path, e.g. "groove.height_mm").
+class CaseError : public std::invalid_argument {
+ public:
+  CaseError(std::string field, const std::string& message)
+      : std::invalid_argument(field + ": " + message), field_(std::move(field)) {}
+  [[nodiscard]] const std::string& field() const { return field_; }
+
+ private:
+  std::string field_;
+};
+
+struct GrooveGeometry {
+  double height_m = 0.0;       ///< H, flank to flank
+  double root_diameter_m = 0.0;  ///< diameter of the groove back (root)
+  /// Flank tilts [rad]: positive raises the flank's outer (liner-side) edge, as piston tilt
+  /// or thermal distortion may. Measured about the bore radius.
+  double upper_flank_tilt_rad = 0.0;
+  double lower_flank_tilt_rad = 0.0;
+};
+
+struct RingModelOptions {
+  int sections = 181;              ///< cross-sections over the half ring (>= 3)
+  double gap_grading = 3.0;        ///< element length at theta=0 over that at the gap (>= 1)
+  fea::TieMethod tie = fea::TieMethod::ExactConstraint;
+  double tie_stiffness_factor = 1.0e3;   ///< for TieMethod::StiffBeam
+  /// Contact penalty per unit circumferential length [N/m per m]; each corner / liner spring
+  /// gets this times its tributary length.
+  double contact_stiffness_N_per_m2 = 1.0e12;
+  /// Installation bending of the asymmetric section (static twist, SPEC 3.4). Off: the ring
+  /// tension is an outward line load at the centroid, as in the seed.
+  bool installation_bending = true;
+  /// Force that moves a free-floating ring through the whole side clearance against the soft
+  /// axial support that defines where a floating ring stays [N].
+  double soft_support_force_N = 1.0e-3;
+};
+
+struct RingCase {
+  std::string name;
+  SectionShape section;
+  fea::Material material;
+  double tangential_force_N = 0.0;  ///< ring tension F_t
+  double bore_diameter_m = 0.0;
+  double end_gap_m = 0.0;           ///< installed (closed) end gap
+  GrooveGeometry groove;
+  RingModelOptions model;
+  std::vector<double> axial_force_grid_N;       ///< F values of the area matrices
+  std::vector<double> twisting_moment_grid_Nm;  ///< M values (positive twist sign)
+};
+
+/// Side clearance d_gr = H - ring height [m].
+double side_clearance_m(const RingCase& c);
+
+/// Throws CaseError naming the field and the allowed range for physically invalid input:
+/// ring height >= groove height, non-positive modulus, end gap too large, grid of < 2 points,
+/// groove root outside the ring's inner face, ... Also validates the section shape.
+void validate(const RingCase& c);
+
+/// Default F x M grid for a case: F and M spanning both flanks and both twist directions
+/// (+- 3 times the moment that twists a free ring through the side clearance, and +- the
+/// force that balances that moment over the radial width), 41 points each.
+void set_default_grid(RingCase& c, int points = 41);
+
+}  // namespace ringtwist::mesh

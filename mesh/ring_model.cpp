@@ -1,0 +1,247 @@
+#include "mesh/ring_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "fea/error.hpp"
+
+namespace ringtwist::mesh {
+
+namespace {
+using Eigen::Vector3d;
+constexpr double kPi = std::numbers::pi;
+
+Vector3d e_r(double t) { return {std::cos(t), std::sin(t), 0.0}; }
+Vector3d e_t(double t) { return {-std::sin(t), std::cos(t), 0.0}; }
+const Vector3d kEz = Vector3d::UnitZ();
+
+// Section angles: N nodes on [0, theta_end], element lengths in geometric progression with
+// first/last = grading (finer toward the gap).
+std::vector<double> graded_angles(int N, double theta_end, double grading) {
+  const int ne = N - 1;
+  const double ratio = ne > 1 ? std::pow(grading, -1.0 / (ne - 1)) : 1.0;
+  std::vector<double> h(ne);
+  double sum = 0.0;
+  for (int k = 0; k < ne; ++k) sum += (h[k] = std::pow(ratio, k));
+  std::vector<double> t(N, 0.0);
+  for (int k = 0; k < ne; ++k) t[k + 1] = t[k] + h[k] * theta_end / sum;
+  t[N - 1] = theta_end;
+  return t;
+}
+
+// Point of the section (r, z in section coordinates) at angle t, in global coordinates.
+Vector3d place(double R_inner, double z_bottom, const Point2& p, double t) {
+  return (R_inner + p.x()) * e_r(t) + (z_bottom + p.y()) * kEz;
+}
+}  // namespace
+
+RingModel::RingModel(const RingCase& c) { build(c); }
+RingModel::~RingModel() = default;
+RingModel::RingModel(RingModel&&) noexcept = default;
+
+const fea::Model& RingModel::fe_model() const { return solver_->model(); }
+
+void RingModel::build(const RingCase& c) {
+  validate(c);
+  case_ = c;
+  try {
+    section_ = make_cross_section(c.section);
+  } catch (const std::invalid_argument& e) {
+    throw CaseError("ring", e.what());
+  }
+  props_ = compute_section_properties(section_, c.material.poisson_ratio, c.material.density_kg_m3);
+  const PolygonMoments& pm = props_.moments;
+  const double D = c.bore_diameter_m, Rb = 0.5 * D;
+  const double d_gr = side_clearance_m(c);
+  R_inner_ = Rb - section_.liner_contact.x();
+  z_bottom_ = 0.5 * d_gr;
+  R_centroid_ = R_inner_ + pm.centroid.x();
+  const RingModelOptions& o = c.model;
+  const int N = o.sections;
+  theta_ = graded_angles(N, kPi - c.end_gap_m / D, o.gap_grading);
+  weight_.assign(N, 0.0);
+  for (int i = 0; i + 1 < N; ++i) {
+    const double h = theta_[i + 1] - theta_[i];
+    weight_[i] += 0.5 * h;
+    weight_[i + 1] += 0.5 * h;
+  }
+
+  fea::Model m;
+  const Point2 corners[4] = {section_.outer_top, section_.outer_bottom, section_.inner_top,
+                             section_.inner_bottom};
+  for (int i = 0; i < N; ++i) {
+    std::array<int, 5> ids{};
+    ids[0] = m.add_node(place(R_inner_, z_bottom_, pm.centroid, theta_[i]));
+    for (int k = 0; k < 4; ++k) ids[k + 1] = m.add_node(place(R_inner_, z_bottom_, corners[k], theta_[i]));
+    nodes_.push_back(ids);
+  }
+  // Circumferential beams along the principal axes (axis 1 = local y).
+  const double alpha = props_.principal.angle_rad;
+  fea::SectionProperties beam;
+  beam.area_m2 = pm.area_m2;
+  beam.Iy_m4 = props_.principal.I1_m4;
+  beam.Iz_m4 = props_.principal.I2_m4;
+  beam.J_m4 = props_.J_m4;
+  beam.shear_area_y_m2 = beam.shear_area_z_m2 = props_.shear_area_m2;
+  std::vector<Vector3d> axis1(N - 1), axis2(N - 1);
+  for (int i = 0; i + 1 < N; ++i) {
+    const double tm = 0.5 * (theta_[i] + theta_[i + 1]);
+    axis1[i] = std::cos(alpha) * e_r(tm) + std::sin(alpha) * kEz;
+    axis2[i] = -std::sin(alpha) * e_r(tm) + std::cos(alpha) * kEz;
+    m.add_beam(nodes_[i][0], nodes_[i + 1][0], beam, c.material, axis1[i]);
+  }
+  // Corners tied to their centroid.
+  for (int i = 0; i < N; ++i)
+    for (int k = 1; k <= 4; ++k)
+      m.add_rigid_tie(nodes_[i][0], nodes_[i][k], o.tie,
+                      fea::StiffTieOptions{beam, c.material, o.tie_stiffness_factor});
+  // Symmetry at theta = 0 (e_theta = y, e_r = x).
+  m.restrain(nodes_[0][0], fea::Dof::Uy);
+  m.restrain(nodes_[0][0], fea::Dof::Rx);
+  m.restrain(nodes_[0][0], fea::Dof::Rz);
+
+  // Contact springs. Flank planes pass through z = 0 and z = H at the bore radius.
+  const GrooveGeometry& g = c.groove;
+  const double kp = o.contact_stiffness_N_per_m2;
+  for (int i = 0; i < N; ++i) {
+    const double t = theta_[i];
+    std::array<int, 4> ids{};
+    for (int k = 0; k < 4; ++k) {
+      const bool upper = k == 0 || k == 2;
+      const Point2& p = corners[k];
+      const double r = R_inner_ + p.x(), z = z_bottom_ + p.y();
+      fea::Spring s;
+      s.node = nodes_[i][k + 1];
+      s.kind = fea::SpringKind::CompressionOnly;
+      s.stiffness_N_per_m = kp * r * weight_[i];
+      if (upper) {
+        const double tau = g.upper_flank_tilt_rad;
+        s.direction = -std::sin(tau) * e_r(t) + std::cos(tau) * kEz;
+        s.gap_m = (g.height_m + std::tan(tau) * (r - Rb) - z) * std::cos(tau);
+      } else {
+        const double tau = g.lower_flank_tilt_rad;
+        s.direction = std::sin(tau) * e_r(t) - std::cos(tau) * kEz;
+        s.gap_m = (z - std::tan(tau) * (r - Rb)) * std::cos(tau);
+      }
+      ids[k] = m.add_spring(s);
+    }
+    corner_springs_.push_back(ids);
+    fea::Spring liner;
+    liner.node = nodes_[i][0];
+    liner.kind = fea::SpringKind::CompressionOnly;
+    liner.direction = e_r(t);
+    liner.offset_m = place(R_inner_, z_bottom_, section_.liner_contact, t) - m.node(nodes_[i][0]);
+    liner.stiffness_N_per_m = kp * Rb * weight_[i];
+    liner.gap_m = 0.0;
+    m.add_spring(liner);
+    fea::Spring soft;
+    soft.node = nodes_[i][0];
+    soft.direction = kEz;
+    soft.stiffness_N_per_m = o.soft_support_force_N / d_gr * weight_[i] / (2.0 * theta_.back());
+    m.add_spring(soft);
+  }
+
+  // Loads.
+  const int ndof = m.dof_count();
+  base_load_ = Eigen::VectorXd::Zero(ndof);
+  unit_force_load_ = Eigen::VectorXd::Zero(ndof);
+  unit_moment_load_ = Eigen::VectorXd::Zero(ndof);
+  const double Ft = c.tangential_force_N;
+  const double te = theta_.back();
+  for (int i = 0; i < N; ++i) {
+    const int d = 6 * nodes_[i][0];
+    unit_force_load_.segment<3>(d) = kEz * weight_[i] / (2.0 * te);
+    unit_moment_load_.segment<3>(d + 3) = -e_t(theta_[i]) * weight_[i] / (2.0 * te);
+    if (!o.installation_bending) base_load_.segment<3>(d) += Ft * weight_[i] * e_r(theta_[i]);
+  }
+  if (o.installation_bending) {
+    const double E = c.material.youngs_modulus_Pa;
+    const double det = pm.I_rr_m4 * pm.I_zz_m4 - pm.I_rz_m4 * pm.I_rz_m4;
+    for (int i = 0; i + 1 < N; ++i) {
+      const double psi = kPi * 0.5 * (theta_[i] + theta_[i + 1]) / te;
+      const double Mb = Ft * R_centroid_ * (1.0 + std::cos(psi));
+      const double kappa_c = Mb * pm.I_rr_m4 / (E * det);  // free shape: kappa0 = -kappa_c e_z
+      const Vector3d M0 = -E * kappa_c *
+                          (props_.principal.I1_m4 * std::sin(alpha) * axis1[i] +
+                           props_.principal.I2_m4 * std::cos(alpha) * axis2[i]);
+      base_load_.segment<3>(6 * nodes_[i][0] + 3) -= M0;
+      base_load_.segment<3>(6 * nodes_[i + 1][0] + 3) += M0;
+    }
+  }
+
+  // The contact front near the gap may move one section per iteration from a far start.
+  fea::ContactOptions contact;
+  contact.max_iterations = std::max(200, 4 * 5 * N);
+  solver_ = std::make_unique<fea::StaticSolver>(std::move(m), contact);
+
+  // Insertion: ring tension alone, liner springs closed, flank springs closed where the
+  // placement already violates a flank.
+  const std::vector<fea::Spring>& springs = solver_->model().springs();
+  std::vector<char> start(springs.size(), 0);
+  for (std::size_t s = 0; s < springs.size(); ++s)
+    start[s] = springs[s].kind == fea::SpringKind::CompressionOnly && springs[s].gap_m <= 0.0;
+  const fea::Solution ins = solver_->solve(base_load_, &start);
+  inserted_ = extract(ins, 0.0, 0.0);
+  last_u_ = ins.displacement;
+}
+
+RingPosition RingModel::solve(double F, double M, const std::vector<char>* start) {
+  if (!std::isfinite(F) || !std::isfinite(M)) throw CaseError("load", "axial force and twisting moment must be finite");
+  const Eigen::VectorXd f = base_load_ + F * unit_force_load_ + M * unit_moment_load_;
+  const fea::Solution s = solver_->solve(f, start ? start : &inserted_.active);
+  last_u_ = s.displacement;
+  return extract(s, F, M);
+}
+
+RingPosition RingModel::extract(const fea::Solution& s, double F, double M) const {
+  RingPosition p;
+  p.axial_force_N = F;
+  p.twisting_moment_Nm = M;
+  p.contact_iterations = s.contact.iterations;
+  p.max_penetration_m = s.contact.max_penetration_m;
+  p.active = s.contact.active;
+  const GrooveGeometry& g = case_.groove;
+  const double Rb = 0.5 * case_.bore_diameter_m;
+  const fea::Model& m = solver_->model();
+  const int N = static_cast<int>(theta_.size());
+  double above = 0.0, below = 0.0;
+  for (int i = 0; i < N; ++i) {
+    const double t = theta_[i];
+    SectionPosition sp;
+    sp.theta_rad = t;
+    const int c = nodes_[i][0];
+    sp.twist_rad = -s.rotation(c).dot(e_t(t));
+    sp.centroid_dr_m = s.translation(c).dot(e_r(t));
+    sp.centroid_dz_m = s.translation(c).z();
+    double gap[4], radius[4];
+    for (int k = 0; k < 4; ++k) {
+      const int n = nodes_[i][k + 1];
+      const Vector3d x = m.node(n) + s.translation(n);
+      const double r = x.dot(e_r(t)), z = x.z();
+      radius[k] = r;
+      const bool upper = k == 0 || k == 2;
+      const double tau = upper ? g.upper_flank_tilt_rad : g.lower_flank_tilt_rad;
+      gap[k] = upper ? (g.height_m + std::tan(tau) * (r - Rb) - z) * std::cos(tau)
+                     : (z - std::tan(tau) * (r - Rb)) * std::cos(tau);
+      if (s.contact.active[corner_springs_[i][k]]) ++p.flank_contacts;
+    }
+    sp.gap_outer_top_m = gap[0];
+    sp.gap_outer_bottom_m = gap[1];
+    sp.gap_inner_top_m = gap[2];
+    sp.gap_inner_bottom_m = gap[3];
+    // Throat per radian: the smaller of r x gap at the two corners of the flank (SPEC 3.6).
+    auto throat = [&](int outer, int inner) {
+      return std::min(radius[outer] * std::max(gap[outer], 0.0), radius[inner] * std::max(gap[inner], 0.0));
+    };
+    above += weight_[i] * throat(0, 2);
+    below += weight_[i] * throat(1, 3);
+    p.sections.push_back(sp);
+  }
+  p.area_above_m2 = 2.0 * above;  // both halves of the ring
+  p.area_below_m2 = 2.0 * below;
+  p.floating = p.flank_contacts == 0;
+  return p;
+}
+
+}  // namespace ringtwist::mesh

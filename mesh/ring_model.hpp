@@ -1,0 +1,119 @@
+#pragma once
+// The half ring in its groove (SPEC 3.3-3.7, seed Fig. 70-71) as an fea model.
+//
+// Geometry: the ring's liner contact point touches the bore (radius D/2); the ring sits in the
+// middle of the groove at the start (bottom face at z = d_gr/2 above the lower flank at the
+// bore radius). Half ring theta in [0, theta_end], theta_end = pi - end_gap/D, with N
+// cross-sections graded toward the gap. Each section has five nodes: the centroid, joined to
+// its neighbours by beams oriented along the section's principal axes, and the four named
+// corners, tied rigidly to it. Symmetry at theta = 0: no circumferential displacement, no
+// rotation about e_r and e_z.
+//
+// Contact (compression-only springs): outer-top and inner-top corners against the upper
+// flank, outer-bottom and inner-bottom against the lower flank, and the liner contact point
+// (a rigid offset of the centroid) against the bore.
+//
+// Loads:
+// - ring tension F_t: the liner carries F_t per radian. With installation_bending (default)
+//   the ring's free shape is modelled as an initial in-plane curvature
+//   kappa0 = -M_b I_rr / (E (I_rr I_zz - I_rz^2)) e_z, M_b = F_t R_c (1 + cos psi) (the
+//   uniform-pressure ring's installation moment, psi = pi theta/theta_end), applied as the
+//   element's equivalent end moments -+E I kappa0; pushed into the bore it presses on the liner
+//   and, for an asymmetric section, twists (static twist). Without it, the tension is an
+//   outward load F_t per radian at the centroids (the seed). Either way the liner reaction
+//   acts at the contact point, so its axial offset from the centroid twists the ring.
+// - set loads (F, M): total axial force [N] (positive up) and total twisting moment [N m]
+//   (positive twist: outer edge up, about -e_theta) on the whole ring, spread uniformly per
+//   unit length of the centroid line.
+//
+// Floating: the ring's axial translation and tilt are held only by flank contact. A very soft
+// axial support (a full side-clearance travel costs soft_support_force_N) makes every load
+// case well posed: a load that pushes with less than that leaves the ring where the insertion
+// put it, and the result says `floating`.
+#include <Eigen/Dense>
+#include <array>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "fea/static_solver.hpp"
+#include "mesh/cross_section.hpp"
+#include "mesh/ring_case.hpp"
+#include "mesh/ring_section_properties.hpp"
+
+namespace ringtwist::mesh {
+
+/// Position of one cross-section (SPEC 3.7). Gaps are along the flank normals, >= 0 unless
+/// the penalty lets a corner sink in slightly (reported as is).
+struct SectionPosition {
+  double theta_rad = 0.0;
+  double twist_rad = 0.0;      ///< positive: outer edge up
+  double centroid_dr_m = 0.0;  ///< radial displacement of the centroid
+  double centroid_dz_m = 0.0;  ///< axial displacement of the centroid
+  double gap_outer_top_m = 0.0;
+  double gap_inner_top_m = 0.0;
+  double gap_outer_bottom_m = 0.0;
+  double gap_inner_bottom_m = 0.0;
+};
+
+struct RingPosition {
+  double axial_force_N = 0.0;
+  double twisting_moment_Nm = 0.0;
+  std::vector<SectionPosition> sections;
+  double area_above_m2 = 0.0;  ///< gas-flow area over the upper flank, whole ring (SPEC 3.6)
+  double area_below_m2 = 0.0;  ///< gas-flow area under the lower flank, whole ring
+  int contact_iterations = 0;
+  int flank_contacts = 0;       ///< corner springs in contact
+  bool floating = false;        ///< no corner touches a flank
+  double max_penetration_m = 0.0;
+  std::vector<char> active;     ///< contact state (to warm-start a neighbouring load case)
+};
+
+class RingModel {
+ public:
+  /// Builds the model and runs the insertion stage. Throws CaseError for invalid input.
+  explicit RingModel(const RingCase& c);
+  ~RingModel();
+  RingModel(RingModel&&) noexcept;
+
+  /// Solves one load pair from the inserted state (or from `start`, a neighbour's state).
+  RingPosition solve(double axial_force_N, double twisting_moment_Nm,
+                     const std::vector<char>* start = nullptr);
+
+  [[nodiscard]] const RingPosition& inserted() const { return inserted_; }
+  [[nodiscard]] const RingCase& ring_case() const { return case_; }
+  [[nodiscard]] const CrossSection& section() const { return section_; }
+  [[nodiscard]] const RingSectionProperties& properties() const { return props_; }
+  [[nodiscard]] const std::vector<double>& theta() const { return theta_; }
+  [[nodiscard]] const std::vector<double>& weights() const { return weight_; }
+  [[nodiscard]] double theta_end_rad() const { return theta_.back(); }
+  [[nodiscard]] double centroid_radius_m() const { return R_centroid_; }
+  /// Radius of the ring's inner face (section r = 0) [m].
+  [[nodiscard]] double inner_radius_m() const { return R_inner_; }
+  /// Axial position of the ring's bottom face at insertion, above the lower flank [m].
+  [[nodiscard]] double bottom_offset_m() const { return z_bottom_; }
+  [[nodiscard]] double side_clearance() const { return side_clearance_m(case_); }
+  [[nodiscard]] const fea::Model& fe_model() const;
+  /// Full FE displacement of the last solve (for the renderer and VTK export).
+  [[nodiscard]] const Eigen::VectorXd& last_displacement() const { return last_u_; }
+  /// The five node indices of section i: centroid, outer-top, outer-bottom, inner-top, inner-bottom.
+  [[nodiscard]] std::array<int, 5> section_nodes(int i) const { return nodes_.at(i); }
+
+ private:
+  RingPosition extract(const fea::Solution& s, double F, double M) const;
+  void build(const RingCase& c);
+
+  RingCase case_;
+  CrossSection section_;
+  RingSectionProperties props_;
+  std::vector<double> theta_, weight_;
+  std::vector<std::array<int, 5>> nodes_;
+  std::vector<std::array<int, 4>> corner_springs_;  ///< ot, ob, it, ib spring indices
+  double R_centroid_ = 0.0, R_inner_ = 0.0, z_bottom_ = 0.0;
+  Eigen::VectorXd base_load_, unit_force_load_, unit_moment_load_;
+  std::unique_ptr<fea::StaticSolver> solver_;
+  RingPosition inserted_;
+  Eigen::VectorXd last_u_;
+};
+
+}  // namespace ringtwist::mesh
