@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 
+#include "app/ring_commands.hpp"
 #include "app/verify_command.hpp"
 
 int main(int argc, char** argv) {
@@ -13,6 +14,9 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   ringtwist::app::VerifyOptions verify_options;
   ringtwist::app::add_verify_command(app, verify_options, exit_code);
+  ringtwist::app::AreasOptions areas_options;
+  ringtwist::app::PositionOptions position_options;
+  ringtwist::app::add_ring_commands(app, areas_options, position_options, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

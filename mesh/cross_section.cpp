@@ -1,15 +1,22 @@
 #include "mesh/cross_section.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "mesh/ring_case.hpp"
 
 namespace ringtwist::mesh {
 
 namespace {
-[[noreturn]] void bad(const std::string& field, const std::string& range, double value) {
-  throw std::invalid_argument(field + " = " + std::to_string(value) + " is out of range: " + range);
+// `value` is shown in the field's own unit (mm or deg), `scale` converts SI to it.
+[[noreturn]] void bad(const std::string& field, const std::string& range, double value, double scale = 1e3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", value * scale);
+  throw CaseError("ring." + field, std::string("must be in ") + range + ", got " + buf);
 }
+constexpr double kToDeg = 180.0 / std::numbers::pi;
 
 // Outer face from bottom to top (excluding nothing): returns the points and sets the corners.
 std::vector<Point2> outer_face(const SectionShape& s, CrossSection& c) {
@@ -22,7 +29,7 @@ std::vector<Point2> outer_face(const SectionShape& s, CrossSection& c) {
       break;
     case FaceShape::Taper: {
       const double a = s.face.taper_angle_rad;
-      if (!(a > 0.0) || !(a < 0.2)) bad("face.taper_angle", "(0, 0.2) rad (about 11 degrees)", a);
+      if (!(a > 0.0) || !(a < 0.2)) bad("face.taper_angle_deg", "(0, 11.4) deg", a, kToDeg);
       const double recess = h * std::tan(a);
       pts = {{b, 0.0}, {b - recess, h}};
       c.liner_contact = {b, 0.0};
@@ -30,12 +37,12 @@ std::vector<Point2> outer_face(const SectionShape& s, CrossSection& c) {
     }
     case FaceShape::Barrel: {
       const double drop = s.face.barrel_drop_m;
-      if (!(drop > 0.0) || !(drop < 0.25 * b)) bad("face.barrel_drop", "(0, radial width / 4)", drop);
+      if (!(drop > 0.0) || !(drop < 0.25 * b)) bad("face.barrel_drop_mm", "(0, radial width / 4)", drop);
       const double za = s.face.barrel_apex_height_m < 0.0 ? 0.5 * h : s.face.barrel_apex_height_m;
-      if (!(za > 0.0) || !(za < h)) bad("face.barrel_apex_height", "(0, height)", za);
+      if (!(za > 0.0) || !(za < h)) bad("face.barrel_apex_height_mm", "(0, height)", za);
       // Arc radius from the centred-apex drop: rho = ((h/2)^2 + drop^2) / (2 drop).
       const double rho = (0.25 * h * h + drop * drop) / (2.0 * drop);
-      if (rho < std::max(za, h - za)) bad("face.barrel_drop", "a drop giving an arc radius > apex offset", drop);
+      if (rho < std::max(za, h - za)) bad("face.barrel_drop_mm", "values whose arc reaches both faces (larger drop or centred apex)", drop);
       const int n = std::max(4, s.face.barrel_segments);
       for (int i = 0; i <= n; ++i) {
         const double z = h * i / n;
@@ -54,8 +61,21 @@ std::vector<Point2> outer_face(const SectionShape& s, CrossSection& c) {
 
 CrossSection make_cross_section(const SectionShape& s) {
   const double b = s.radial_width_m, h = s.height_m;
-  if (!(b > 0.0) || !std::isfinite(b)) bad("radial_width", "> 0", b);
-  if (!(h > 0.0) || !std::isfinite(h)) bad("height", "> 0", h);
+  if (!s.polygon.vertices.empty()) {
+    const PolygonSection& p = s.polygon;
+    const int n = static_cast<int>(p.vertices.size());
+    for (int idx : {p.outer_top, p.outer_bottom, p.inner_top, p.inner_bottom})
+      if (idx < 0 || idx >= n)
+        throw CaseError("ring.polygon", "corner indices must be in [0, " + std::to_string(n - 1) + "]");
+    try {
+      return cross_section_from_polygon(p.vertices, p.vertices[p.outer_top], p.vertices[p.outer_bottom],
+                                        p.vertices[p.inner_top], p.vertices[p.inner_bottom], p.liner_contact);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError("ring.polygon.points_mm", e.what());
+    }
+  }
+  if (!(b > 0.0) || !std::isfinite(b)) bad("radial_width_mm", "(0, inf)", b);
+  if (!(h > 0.0) || !std::isfinite(h)) bad("height_mm", "(0, inf)", h);
   CrossSection c;
   c.radial_width_m = b;
   c.height_m = h;
@@ -63,8 +83,9 @@ CrossSection make_cross_section(const SectionShape& s) {
   const InnerFeature& f = s.inner;
   if (f.kind != InnerFeatureKind::None) {
     const double face_min_r = std::min(c.outer_top.x(), c.outer_bottom.x());
-    if (!(f.width_m > 0.0) || !(f.width_m < 0.9 * face_min_r)) bad("inner.width", "(0, 0.9 x flank width)", f.width_m);
-    if (!(f.depth_m > 0.0) || !(f.depth_m < 0.9 * h)) bad("inner.depth", "(0, 0.9 x height)", f.depth_m);
+    if (!(f.width_m > 0.0) || !(f.width_m < 0.9 * face_min_r))
+      bad("inner.width_mm", "(0, 0.9 x width of the flat flank face)", f.width_m);
+    if (!(f.depth_m > 0.0) || !(f.depth_m < 0.9 * h)) bad("inner.depth_mm", "(0, 0.9 x height)", f.depth_m);
   }
   const double w = f.width_m, d = f.depth_m;
   const bool bottom = f.kind != InnerFeatureKind::None && f.side == Side::Bottom;

@@ -35,11 +35,19 @@ struct InnerFeature {
   double depth_m = 0.0;  ///< axial size of the bevel/step, from the flank face
 };
 
+/// A section given directly as a polygon, with its named points.
+struct PolygonSection {
+  std::vector<Point2> vertices;  ///< counter-clockwise
+  int outer_top = -1, outer_bottom = -1, inner_top = -1, inner_bottom = -1;  ///< vertex indices
+  Point2 liner_contact = Point2::Zero();
+};
+
 struct SectionShape {
   double radial_width_m = 0.0;
   double height_m = 0.0;
   FaceProfile face;
   InnerFeature inner;
+  PolygonSection polygon;  ///< used instead of the parametric shape when it has vertices
 };
 
 struct CrossSection {
@@ -50,8 +58,9 @@ struct CrossSection {
   double height_m = 0.0;
 };
 
-/// Builds the polygon. Throws std::invalid_argument naming the field and its allowed range
-/// (e.g. a bevel wider than the section, a barrel drop that does not fit).
+/// Builds the polygon. Throws CaseError (mesh/ring_case.hpp) naming the case-file field and
+/// its allowed range (a bevel wider than the section, a barrel drop that does not fit, a
+/// self-intersecting polygon, ...).
 CrossSection make_cross_section(const SectionShape& shape);
 
 /// Builds a section from an arbitrary counter-clockwise polygon and its named points;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "mesh/cross_section.hpp"
 #include "mesh/polygon.hpp"
 
 namespace ringtwist::mesh {
@@ -30,6 +31,16 @@ double side_clearance_m(const RingCase& c) { return c.groove.height_m - c.sectio
 
 void validate(const RingCase& c) {
   const SectionShape& s = c.section;
+  if (!s.polygon.vertices.empty()) {
+    const CrossSection cs = make_cross_section(s);  // validates the polygon
+    require(cs.radial_width_m < 0.5 * c.bore_diameter_m, "ring.polygon.points_mm", "the section is wider than the bore radius");
+    RingCase copy = c;
+    copy.section = SectionShape{};
+    copy.section.radial_width_m = cs.radial_width_m;
+    copy.section.height_m = cs.height_m;
+    validate(copy);
+    return;
+  }
   require(s.radial_width_m > 0 && s.radial_width_m < 0.5 * c.bore_diameter_m, "ring.radial_width_mm",
           "must be in (0, bore radius), got " + num(s.radial_width_m * 1e3) + " mm");
   require(s.height_m > 0, "ring.height_mm", "must be > 0, got " + num(s.height_m * 1e3) + " mm");
@@ -70,6 +81,7 @@ void validate(const RingCase& c) {
           "model.contact_stiffness_N_per_m2", "must be in [1e6, 1e16], got " + num(o.contact_stiffness_N_per_m2));
   require(o.soft_support_force_N > 0 && o.soft_support_force_N <= 1.0, "model.soft_support_force_N",
           "must be in (0, 1] N, got " + num(o.soft_support_force_N));
+  make_cross_section(s);  // shape parameters (bevel sizes, barrel drop, ...)
   check_grid(c.axial_force_grid_N, "areas.axial_force_N");
   check_grid(c.twisting_moment_grid_Nm, "areas.twisting_moment_Nm");
 }

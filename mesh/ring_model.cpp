@@ -45,11 +45,7 @@ const fea::Model& RingModel::fe_model() const { return solver_->model(); }
 void RingModel::build(const RingCase& c) {
   validate(c);
   case_ = c;
-  try {
-    section_ = make_cross_section(c.section);
-  } catch (const std::invalid_argument& e) {
-    throw CaseError("ring", e.what());
-  }
+  section_ = make_cross_section(c.section);
   props_ = compute_section_properties(section_, c.material.poisson_ratio, c.material.density_kg_m3);
   const PolygonMoments& pm = props_.moments;
   const double D = c.bore_diameter_m, Rb = 0.5 * D;

@@ -1,0 +1,27 @@
+#pragma once
+// `ringtwist areas CASE [--out DIR] [--threads N]` and
+// `ringtwist position CASE --force N --moment NM [--json FILE]`.
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace ringtwist::app {
+
+struct AreasOptions {
+  std::string case_file;
+  std::string out_dir = "out";
+  int threads = 0;
+};
+
+struct PositionOptions {
+  std::string case_file;
+  double force_N = 0.0;
+  double moment_Nm = 0.0;
+  std::string json_path;
+};
+
+void add_ring_commands(CLI::App& app, AreasOptions& areas, PositionOptions& position, int& exit_code);
+
+int run_areas(const AreasOptions& o);
+int run_position(const PositionOptions& o);
+
+}  // namespace ringtwist::app

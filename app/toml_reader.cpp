@@ -1,0 +1,152 @@
+#include "app/toml_reader.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace ringtwist::app {
+
+TableReader::TableReader(const toml::table* table, std::string file, std::string path)
+    : table_(table), file_(std::move(file)), path_(std::move(path)) {}
+
+std::string TableReader::field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+std::string TableReader::where(const std::string& key) const {
+  int line = 0;
+  if (table_) {
+    if (const toml::node* n = table_->get(key)) line = static_cast<int>(n->source().begin.line);
+    else line = static_cast<int>(table_->source().begin.line);
+  }
+  return file_ + ":" + std::to_string(line) + ": " + field(key);
+}
+
+void TableReader::fail(const std::string& key, const std::string& message) const {
+  throw CaseFileError(where(key) + ": " + message);
+}
+
+bool TableReader::has(const std::string& key) const { return table_ && table_->contains(key); }
+
+bool TableReader::is_table(const std::string& key) const {
+  const toml::node* n = table_ ? table_->get(key) : nullptr;
+  return n && n->is_table();
+}
+
+const toml::node* TableReader::node(const std::string& key) {
+  read_.insert(key);
+  return table_ ? table_->get(key) : nullptr;
+}
+
+double TableReader::number(const std::string& key, const std::string& range) {
+  const std::optional<double> v = optional_number(key);
+  if (!v) fail(key, "missing required field (allowed: " + range + ")");
+  return *v;
+}
+
+std::optional<double> TableReader::optional_number(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (!n->is_number()) fail(key, "must be a number");
+  const double v = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
+  if (!std::isfinite(v)) fail(key, "must be finite");
+  return v;
+}
+
+std::string TableReader::string(const std::string& key, const std::vector<std::string>& allowed) {
+  const std::optional<std::string> v = optional_string(key);
+  std::string list;
+  for (const std::string& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+  if (!v) fail(key, "missing required field (allowed: " + list + ")");
+  for (const std::string& a : allowed)
+    if (*v == a) return *v;
+  fail(key, "\"" + *v + "\" is not one of " + list);
+}
+
+std::optional<std::string> TableReader::optional_string(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (!n->is_string()) fail(key, "must be a string");
+  return n->as_string()->get();
+}
+
+std::optional<bool> TableReader::optional_bool(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (!n->is_boolean()) fail(key, "must be true or false");
+  return n->as_boolean()->get();
+}
+
+std::optional<std::vector<double>> TableReader::optional_number_array(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) return std::nullopt;
+  if (!n->is_array()) fail(key, "must be an array of numbers");
+  std::vector<double> out;
+  for (const toml::node& e : *n->as_array()) {
+    if (!e.is_number()) fail(key, "must be an array of numbers");
+    out.push_back(e.is_integer() ? static_cast<double>(e.as_integer()->get()) : e.as_floating_point()->get());
+  }
+  return out;
+}
+
+std::vector<double> TableReader::number_array_of_size(const std::string& key, std::size_t n) {
+  const std::optional<std::vector<double>> v = optional_number_array(key);
+  if (!v) fail(key, "missing required array of " + std::to_string(n) + " numbers");
+  if (v->size() != n) fail(key, "must have exactly " + std::to_string(n) + " numbers");
+  return *v;
+}
+
+std::vector<std::vector<double>> TableReader::number_pairs(const std::string& key) {
+  const toml::node* n = node(key);
+  if (!n) fail(key, "missing required array of [r, z] pairs");
+  if (!n->is_array()) fail(key, "must be an array of [r, z] pairs");
+  std::vector<std::vector<double>> out;
+  for (const toml::node& e : *n->as_array()) {
+    if (!e.is_array() || e.as_array()->size() != 2) fail(key, "every entry must be a pair [r, z]");
+    std::vector<double> pair;
+    for (const toml::node& x : *e.as_array()) {
+      if (!x.is_number()) fail(key, "every entry must be a pair of numbers");
+      pair.push_back(x.is_integer() ? static_cast<double>(x.as_integer()->get()) : x.as_floating_point()->get());
+    }
+    out.push_back(pair);
+  }
+  if (out.size() < 3) fail(key, "a polygon needs at least 3 points");
+  return out;
+}
+
+TableReader TableReader::table(const std::string& key, bool required) {
+  const toml::node* n = node(key);
+  if (!n) {
+    if (required) fail(key, "missing required table [" + field(key) + "]");
+    return TableReader(nullptr, file_, field(key));
+  }
+  if (!n->is_table()) fail(key, "must be a table");
+  return TableReader(n->as_table(), file_, field(key));
+}
+
+void TableReader::reject_unknown() const {
+  if (!table_) return;
+  for (const auto& [k, v] : *table_) {
+    const std::string key(k.str());
+    if (read_.count(key)) continue;
+    std::string known;
+    for (const std::string& r : read_) known += (known.empty() ? "" : ", ") + r;
+    throw CaseFileError(file_ + ":" + std::to_string(v.source().begin.line) + ": " + field(key) +
+                        ": unknown field (known here: " + known + ")");
+  }
+}
+
+toml::table parse_toml_file(const std::string& file) {
+  try {
+    return toml::parse_file(file);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << file << ":" << e.source().begin.line << ":" << e.source().begin.column << ": TOML syntax error: "
+      << e.description();
+    throw CaseFileError(s.str());
+  }
+}
+
+int line_of(const toml::table& root, const std::string& dotted) {
+  const toml::node* n = root.at_path(dotted).node();
+  return n ? static_cast<int>(n->source().begin.line) : 0;
+}
+
+}  // namespace ringtwist::app
