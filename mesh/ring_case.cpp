@@ -82,6 +82,7 @@ void validate(const RingCase& c) {
   require(o.soft_support_force_N > 0 && o.soft_support_force_N <= 1.0, "model.soft_support_force_N",
           "must be in (0, 1] N, got " + num(o.soft_support_force_N));
   make_cross_section(s);  // shape parameters (bevel sizes, barrel drop, ...)
+  require(!o.closed_ring || c.end_gap_m == 0.0, "model.closed_ring", "a closed ring needs ring.end_gap_mm = 0");
   check_grid(c.axial_force_grid_N, "areas.axial_force_N");
   check_grid(c.twisting_moment_grid_Nm, "areas.twisting_moment_Nm");
 }

@@ -44,6 +44,8 @@ struct RingModelOptions {
   /// Force that moves a free-floating ring through the whole side clearance against the soft
   /// axial support that defines where a floating ring stays [N].
   double soft_support_force_N = 1.0e-3;
+  /// Verification only: a closed ring (end gap must be 0), mirror symmetry at theta = pi too.
+  bool closed_ring = false;
 };
 
 struct RingCase {

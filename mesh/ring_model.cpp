@@ -93,9 +93,13 @@ void RingModel::build(const RingCase& c) {
       m.add_rigid_tie(nodes_[i][0], nodes_[i][k], o.tie,
                       fea::StiffTieOptions{beam, c.material, o.tie_stiffness_factor});
   // Symmetry at theta = 0 (e_theta = y, e_r = x).
-  m.restrain(nodes_[0][0], fea::Dof::Uy);
-  m.restrain(nodes_[0][0], fea::Dof::Rx);
-  m.restrain(nodes_[0][0], fea::Dof::Rz);
+  std::vector<int> mirrored = {0};
+  if (o.closed_ring) mirrored.push_back(N - 1);
+  for (int end : mirrored) {
+    m.restrain(nodes_[end][0], fea::Dof::Uy);
+    m.restrain(nodes_[end][0], fea::Dof::Rx);
+    m.restrain(nodes_[end][0], fea::Dof::Rz);
+  }
 
   // Contact springs. Flank planes pass through z = 0 and z = H at the bore radius.
   const GrooveGeometry& g = c.groove;
@@ -130,7 +134,7 @@ void RingModel::build(const RingCase& c) {
     liner.offset_m = place(R_inner_, z_bottom_, section_.liner_contact, t) - m.node(nodes_[i][0]);
     liner.stiffness_N_per_m = kp * Rb * weight_[i];
     liner.gap_m = 0.0;
-    m.add_spring(liner);
+    liner_springs_.push_back(m.add_spring(liner));
     fea::Spring soft;
     soft.node = nodes_[i][0];
     soft.direction = kEz;
@@ -226,6 +230,7 @@ RingPosition RingModel::extract(const fea::Solution& s, double F, double M) cons
     sp.gap_outer_bottom_m = gap[1];
     sp.gap_inner_top_m = gap[2];
     sp.gap_inner_bottom_m = gap[3];
+    sp.liner_force_N = s.spring_force_N[liner_springs_[i]];
     // Throat per radian: the smaller of r x gap at the two corners of the flank (SPEC 3.6).
     auto throat = [&](int outer, int inner) {
       return std::min(radius[outer] * std::max(gap[outer], 0.0), radius[inner] * std::max(gap[inner], 0.0));

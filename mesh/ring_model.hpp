@@ -54,6 +54,7 @@ struct SectionPosition {
   double gap_inner_top_m = 0.0;
   double gap_outer_bottom_m = 0.0;
   double gap_inner_bottom_m = 0.0;
+  double liner_force_N = 0.0;  ///< radial contact force on the bore carried by this section
 };
 
 struct RingPosition {
@@ -109,6 +110,7 @@ class RingModel {
   std::vector<double> theta_, weight_;
   std::vector<std::array<int, 5>> nodes_;
   std::vector<std::array<int, 4>> corner_springs_;  ///< ot, ob, it, ib spring indices
+  std::vector<int> liner_springs_;
   double R_centroid_ = 0.0, R_inner_ = 0.0, z_bottom_ = 0.0;
   Eigen::VectorXd base_load_, unit_force_load_, unit_moment_load_;
   std::unique_ptr<fea::StaticSolver> solver_;

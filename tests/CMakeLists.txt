@@ -16,5 +16,6 @@ set(RINGTWIST_TEST_INCLUDE ${CMAKE_CURRENT_BINARY_DIR})
 configure_file(test_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/test_paths.hpp @ONLY)
 
 add_subdirectory(fea)
+add_subdirectory(mesh)
 add_subdirectory(verify)
 add_subdirectory(app)

@@ -1,0 +1,6 @@
+ringtwist_test(mesh_cross_section_test cross_section_test.cpp LIBS ringtwist::mesh)
+ringtwist_test(mesh_torsion_constant_test torsion_constant_test.cpp LIBS ringtwist::mesh)
+ringtwist_test(mesh_ring_model_test ring_model_test.cpp LIBS ringtwist::mesh)
+ringtwist_test(mesh_static_twist_test static_twist_test.cpp LIBS ringtwist::mesh)
+ringtwist_test(mesh_numerical_choices_test numerical_choices_test.cpp LIBS ringtwist::mesh)
+ringtwist_test(mesh_area_matrix_test area_matrix_test.cpp LIBS ringtwist::mesh)
