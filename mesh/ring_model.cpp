@@ -173,6 +173,12 @@ void RingModel::build(const RingCase& c) {
   // The contact front near the gap may move one section per iteration from a far start.
   fea::ContactOptions contact;
   contact.max_iterations = std::max(200, 4 * 5 * N);
+  // A contact may be dropped when it pulls by more than this: far below the soft support's
+  // force over the stiffest spring (else a ring with F = 0 could stay stuck on a flank);
+  // contact states are well conditioned, so round-off stays well below it.
+  double k_max = 0.0;
+  for (const fea::Spring& sp : m.springs()) k_max = std::max(k_max, sp.stiffness_N_per_m);
+  contact.penetration_tolerance_m = 1e-3 * o.soft_support_force_N / k_max;
   solver_ = std::make_unique<fea::StaticSolver>(std::move(m), contact);
 
   // Insertion: ring tension alone, liner springs closed, flank springs closed where the

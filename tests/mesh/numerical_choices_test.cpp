@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "mesh/area_matrix.hpp"
 #include "mesh/ring_model.hpp"
 #include "test_rings.hpp"
 
@@ -55,6 +56,17 @@ TEST(NumericalChoices, AreasConvergeAsThePenaltyGrows) {
   EXPECT_LT(previous_change, 1e-3 * previous);
 }
 
+// Largest difference between two area matrices (both flanks), relative to the full area.
+double matrix_difference(const AreaMatrices& a, const AreaMatrices& b) {
+  double d = 0.0;
+  for (std::size_t i = 0; i < a.axial_force_N.size(); ++i)
+    for (std::size_t j = 0; j < a.twisting_moment_Nm.size(); ++j)
+      d = std::max(d, std::abs(a.area_above_m2[i][j] - b.area_above_m2[i][j]) +
+                          std::abs(a.area_below_m2[i][j] - b.area_below_m2[i][j]));
+  return d / (a.side_clearance_m * a.throat_circumference_m);
+}
+
+// A partly twisted load pair converges with order 2 in the number of sections.
 TEST(NumericalChoices, AreasConvergeWithTheNumberOfSections) {
   RingCase c = test::second_ring();
   std::vector<double> a;
@@ -63,11 +75,31 @@ TEST(NumericalChoices, AreasConvergeWithTheNumberOfSections) {
     a.push_back(solve(c).area_below_m2);
   }
   const double e1 = std::abs(a[1] - a[2]), e2 = std::abs(a[2] - a[3]);
-  const double order = std::log2(e1 / e2);
-  std::printf("sections 46..361: areas %.6e %.6e %.6e %.6e; observed order %.2f\n", a[0], a[1], a[2], a[3], order);
-  EXPECT_LT(e2, e1);
-  EXPECT_LT(e2 / a[3], 5e-3);  // the default 181 sections are within 0.5 % of 361
-  EXPECT_GT(order, 0.8);
+  std::printf("sections 46..361: areas %.6e %.6e %.6e %.6e; observed order %.2f\n", a[0], a[1], a[2], a[3],
+              std::log2(e1 / e2));
+  EXPECT_GT(std::log2(e1 / e2), 1.5);
+  EXPECT_LT(e2 / a[3], 1e-4);
+}
+
+// Over a 7 x 7 grid spanning seated, twisted and wedged states (including F = 0, where the
+// ring's state is decided by its out-of-plane warping alone and is the most sensitive), the
+// default 181 sections agree with 91 and 361 to within 1e-3 of the full area: the remaining
+// differences come from where the discrete contact front falls near the gap and do not fall
+// further with N (measured: 4e-4 and 6e-4 of the full area, second ring).
+TEST(NumericalChoices, AreaMatricesAgreeAcrossSectionCounts) {
+  for (const RingCase& base : {test::second_ring(), test::top_ring()}) {
+    RingCase c = base;
+    set_default_grid(c, 7);
+    std::vector<AreaMatrices> m;
+    for (int n : {91, 181, 361}) {
+      c.model.sections = n;
+      m.push_back(compute_area_matrices(c, 2));
+    }
+    const double d1 = matrix_difference(m[0], m[1]), d2 = matrix_difference(m[1], m[2]);
+    std::printf("%s: max change / full area 91->181 %.2e, 181->361 %.2e\n", c.name.c_str(), d1, d2);
+    EXPECT_LT(d1, 1e-3) << c.name;
+    EXPECT_LT(d2, 1e-3) << c.name;
+  }
 }
 
 }  // namespace
