@@ -21,6 +21,8 @@ void read_section(TableReader& ring, mesh::RingCase& c) {
   if (auto n = ring.optional_string("name")) c.name = *n;
   c.end_gap_m = ring.number("end_gap_mm", ">= 0") * kMm;
   if (ring.has("polygon")) {
+    for (const char* other : {"face", "inner", "radial_width_mm", "height_mm"})
+      if (ring.has(other)) ring.fail(other, "not allowed together with [ring.polygon] (the polygon defines the shape)");
     TableReader poly = ring.table("polygon", true);
     mesh::PolygonSection& p = c.section.polygon;
     const std::vector<std::vector<double>> pts = poly.number_pairs("points_mm");

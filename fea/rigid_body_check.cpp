@@ -85,9 +85,11 @@ RigidBodyCheck::RigidBodyCheck(const Model& model) {
          rigid_modes_at(model.node(s.node) - c.centroid, c.length_scale_m)).transpose());
     spring_is_linear_.push_back(s.kind == SpringKind::Linear ? 1 : 0);
   }
+  always_restrained_ = free_motions({}).empty();
 }
 
 std::vector<FreeMotion> RigidBodyCheck::free_motions(const std::vector<char>& spring_acts) const {
+  if (always_restrained_) return {};
   std::vector<Eigen::Matrix<double, 6, 6>> gram;
   gram.reserve(components_.size());
   for (const Component& c : components_) gram.push_back(c.fixed_gram);

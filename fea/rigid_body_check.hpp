@@ -37,6 +37,9 @@ class RigidBodyCheck {
   void throw_if_mechanism(const std::vector<char>& spring_acts, const std::string& context = "") const;
 
   [[nodiscard]] int component_count() const { return static_cast<int>(components_.size()); }
+  /// True if restraints and linear springs alone leave no free motion: then no set of
+  /// compression-only springs can make the model a mechanism.
+  [[nodiscard]] bool always_restrained() const { return always_restrained_; }
 
  private:
   struct Component {
@@ -49,6 +52,7 @@ class RigidBodyCheck {
   std::vector<int> spring_component_;
   std::vector<Eigen::Matrix<double, 6, 1>> spring_rows_;  ///< spring row on rigid modes
   std::vector<char> spring_is_linear_;
+  bool always_restrained_ = false;
 };
 
 }  // namespace ringtwist::fea

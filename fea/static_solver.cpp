@@ -33,6 +33,7 @@ StaticSolver::StaticSolver(Model model, ContactOptions options)
     throw ModelError("contact: penetration tolerance must be >= 0 m");
   const int n = dofs_.reduced_size();
   K_full_ = assemble_beam_stiffness(model_);
+  K_u0_ = K_full_ * dofs_.u0();
   const SparseMatrix Tt = dofs_.T().transpose();
   const SparseMatrix K_red = Tt * K_full_ * dofs_.T();
 
@@ -94,13 +95,18 @@ StaticSolver::StaticSolver(Model model, ContactOptions options)
 
 Solution StaticSolver::solve() { return solve(model_.load_vector()); }
 
-Eigen::VectorXd StaticSolver::rhs(const Eigen::VectorXd& full_load, const std::vector<char>& active) const {
-  Eigen::VectorXd f = dofs_.T().transpose() * (full_load - K_full_ * dofs_.u0());
+Eigen::VectorXd StaticSolver::load_rhs(const Eigen::VectorXd& full_load) const {
+  return dofs_.T().transpose() * (full_load - K_u0_);
+}
+
+Eigen::VectorXd StaticSolver::rhs(const Eigen::VectorXd& load_part, const std::vector<char>& active) const {
+  // Acting springs with a gap push with k * gap along b: f += B^T (k g) over the acting set.
+  Eigen::VectorXd w(springs_.size());
   for (std::size_t s = 0; s < springs_.size(); ++s) {
     const SpringData& d = springs_[s];
-    if ((!d.compression_only || active[s]) && d.gap != 0.0) f += (d.k * d.gap) * d.b;
+    w[s] = (!d.compression_only || active[s]) ? d.k * d.gap : 0.0;
   }
-  return f;
+  return load_part + B_.transpose() * w;
 }
 
 Eigen::VectorXd StaticSolver::penetrations(const Eigen::VectorXd& u_reduced) const {
@@ -132,13 +138,14 @@ void StaticSolver::refactorize(const std::vector<char>& active, ContactReport& r
 
 void StaticSolver::prepare_factor(const std::vector<char>& active, ContactReport& report) {
   if (factor_valid_ && active == factored_set_) return;
-  rigid_.throw_if_mechanism(active, count_text(active, compression_only_));
   std::vector<int> added, removed;
   if (factor_valid_)
     for (int s : compression_only_) {
       if (active[s] && !factored_set_[s]) added.push_back(s);
       if (!active[s] && factored_set_[s]) removed.push_back(s);
     }
+  // Adding springs to a set that was not a mechanism cannot make one.
+  if (!factor_valid_ || !removed.empty()) rigid_.throw_if_mechanism(active, count_text(active, compression_only_));
   const int changes = static_cast<int>(added.size() + removed.size());
   if (!factor_valid_ || factor_.is_supernodal() || changes > options_.max_update_rank ||
       updates_since_refactor_ + changes > options_.refactor_after_updates) {
@@ -209,9 +216,10 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load, const std::vector
   std::set<std::vector<char>> visited;
   bool one_at_a_time = false;
   Eigen::VectorXd u_red, p;
+  const Eigen::VectorXd load_part = load_rhs(full_load);
   for (int it = 1; it <= options_.max_iterations; ++it) {
     prepare_factor(active, report);
-    u_red = factor_.solve(rhs(full_load, active));
+    u_red = factor_.solve(rhs(load_part, active));
     if (!u_red.allFinite()) throw SolverError("the solve produced non-finite displacements");
     report.iterations = it;
     p = penetrations(u_red);
@@ -293,7 +301,7 @@ Solution StaticSolver::finish(const Eigen::VectorXd& u_red, const Eigen::VectorX
     }
   }
   // Residual check: catches ill-conditioning that passed the factorisation.
-  const Eigen::VectorXd f = rhs(full_load, active);
+  const Eigen::VectorXd f = rhs(load_rhs(full_load), active);
   const Eigen::VectorXd r = K_pattern_.selfadjointView<Eigen::Upper>() * u_red - f;
   const double fn = f.norm();
   if (fn > 0.0 && r.norm() > kResidualTolerance * fn)

@@ -94,7 +94,10 @@ class StaticSolver {
   };
   void prepare_factor(const std::vector<char>& active, ContactReport& report);
   void refactorize(const std::vector<char>& active, ContactReport& report);
-  [[nodiscard]] Eigen::VectorXd rhs(const Eigen::VectorXd& full_load, const std::vector<char>& active) const;
+  /// T^T (f - K u0): the part of the right-hand side that does not depend on the springs.
+  [[nodiscard]] Eigen::VectorXd load_rhs(const Eigen::VectorXd& full_load) const;
+  /// load_rhs plus the gap forces k * gap * b of the acting springs.
+  [[nodiscard]] Eigen::VectorXd rhs(const Eigen::VectorXd& load_part, const std::vector<char>& active) const;
   [[nodiscard]] Eigen::VectorXd penetrations(const Eigen::VectorXd& u_reduced) const;
   /// Spring forces, contact report and residual check for a converged reduced solution.
   Solution finish(const Eigen::VectorXd& u_reduced, const Eigen::VectorXd& full_load,
@@ -105,6 +108,7 @@ class StaticSolver {
   DofMap dofs_;
   RigidBodyCheck rigid_;
   SparseMatrix K_full_;         ///< beams only, full DOFs
+  Eigen::VectorXd K_u0_;        ///< K_full u0: forces of the prescribed displacements
   SparseMatrix K_pattern_;      ///< reduced, upper triangle, union pattern, current values
   std::vector<double> base_values_;
   SparseMatrix B_;              ///< rows: spring kinematic rows (reduced)

@@ -12,9 +12,9 @@ namespace ringtwist::mesh {
 namespace {
 // Solves rows [row_begin, row_end) of the grid with one model, warm-starting each load case
 // from the previous one.
-void sweep_rows(const RingCase& c, int row_begin, int row_end, AreaMatrices& out,
-                std::atomic<int>& done, const ProgressFn& progress, long& iterations) {
-  RingModel model(c);
+void sweep_rows(const RingCase& c, const RingSectionProperties& props, int row_begin, int row_end,
+                AreaMatrices& out, std::atomic<int>& done, const ProgressFn& progress, long& iterations) {
+  RingModel model(c, props);
   const int nm = static_cast<int>(c.twisting_moment_grid_Nm.size());
   const int total = static_cast<int>(c.axial_force_grid_N.size()) * nm;
   std::vector<char> state = model.inserted().active;
@@ -45,8 +45,10 @@ AreaMatrices compute_area_matrices(const RingCase& c, int threads, const Progres
   out.area_above_m2.assign(nf, std::vector<double>(nm, 0.0));
   out.area_below_m2.assign(nf, std::vector<double>(nm, 0.0));
   out.floating.assign(nf, std::vector<char>(nm, 0));
+  RingSectionProperties props;
   {
     const RingModel probe(c);  // geometry facts (and early, single-threaded input errors)
+    props = probe.properties();
     out.side_clearance_m = probe.side_clearance();
     const double r_inner_top = probe.inner_radius_m() + probe.section().inner_top.x();
     out.throat_circumference_m = 2.0 * probe.theta_end_rad() * r_inner_top;
@@ -66,7 +68,7 @@ AreaMatrices compute_area_matrices(const RingCase& c, int threads, const Progres
     const int b = nf * t / threads, e = nf * (t + 1) / threads;
     pool.emplace_back([&, t, b, e] {
       try {
-        sweep_rows(c, b, e, out, done, progress, iterations[t]);
+        sweep_rows(c, props, b, e, out, done, progress, iterations[t]);
       } catch (...) {
         errors[t] = std::current_exception();
       }

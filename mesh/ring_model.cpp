@@ -36,17 +36,19 @@ Vector3d place(double R_inner, double z_bottom, const Point2& p, double t) {
 }
 }  // namespace
 
-RingModel::RingModel(const RingCase& c) { build(c); }
+RingModel::RingModel(const RingCase& c) { build(c, nullptr); }
+RingModel::RingModel(const RingCase& c, const RingSectionProperties& p) { build(c, &p); }
 RingModel::~RingModel() = default;
 RingModel::RingModel(RingModel&&) noexcept = default;
 
 const fea::Model& RingModel::fe_model() const { return solver_->model(); }
 
-void RingModel::build(const RingCase& c) {
+void RingModel::build(const RingCase& c, const RingSectionProperties* properties) {
   validate(c);
   case_ = c;
   section_ = make_cross_section(c.section);
-  props_ = compute_section_properties(section_, c.material.poisson_ratio, c.material.density_kg_m3);
+  props_ = properties ? *properties
+                      : compute_section_properties(section_, c.material.poisson_ratio, c.material.density_kg_m3);
   const PolygonMoments& pm = props_.moments;
   const double D = c.bore_diameter_m, Rb = 0.5 * D;
   const double d_gr = side_clearance_m(c);

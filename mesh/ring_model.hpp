@@ -74,6 +74,9 @@ class RingModel {
  public:
   /// Builds the model and runs the insertion stage. Throws CaseError for invalid input.
   explicit RingModel(const RingCase& c);
+  /// The same with the section properties already computed for this case's section (they
+  /// cost a torsion solve; a sweep shares them between its threads).
+  RingModel(const RingCase& c, const RingSectionProperties& properties);
   ~RingModel();
   RingModel(RingModel&&) noexcept;
 
@@ -102,7 +105,7 @@ class RingModel {
 
  private:
   RingPosition extract(const fea::Solution& s, double F, double M) const;
-  void build(const RingCase& c);
+  void build(const RingCase& c, const RingSectionProperties* properties);
 
   RingCase case_;
   CrossSection section_;

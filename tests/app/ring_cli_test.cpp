@@ -1,0 +1,159 @@
+// End-to-end runs of `ringtwist areas` and `ringtwist position` on the shipped cases, and the
+// bad-input contract: a clear error naming file, line and field, exit != 0, nothing written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "test_paths.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ringtwist::test::kCasesDir;
+
+struct CommandResult {
+  int status = -1;
+  std::string output;
+};
+
+CommandResult run(const std::string& args) {
+  const fs::path log = fs::temp_directory_path() / ("ringtwist_cli_log" + std::to_string(::getpid()));
+  const std::string cmd = std::string(ringtwist::test::kRingtwistExe) + " " + args + " >" + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  fs::remove(log);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("ringtwist_" + name + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The shipped top-ring case with one line replaced (or appended if `from` is empty).
+fs::path edited_case(const fs::path& dir, const std::string& from, const std::string& to) {
+  std::string text = read(fs::path(kCasesDir) / "top_ring_barrel.toml");
+  if (from.empty()) {
+    text += "\n" + to + "\n";
+  } else {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
+  const fs::path p = dir / "case.toml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(RingCli, AreasWritesJsonAndCsvForTheShippedCase) {
+  const fs::path out = fresh_dir("areas");
+  const fs::path dir = fresh_dir("areas_case");
+  // A coarse grid keeps the test quick; the shipped grid is exercised by scripts/main.sh.
+  const fs::path c = edited_case(dir, "axial_force_N = { min = -160.0, max = 160.0, points = 41 }",
+                                 "axial_force_N = [-160.0, 0.0, 160.0]");
+  const CommandResult r = run("areas " + c.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(read(out / "areas.json"));
+  ASSERT_EQ(j["axial_force_N"].size(), 3u);
+  ASSERT_EQ(j["twisting_moment_Nm"].size(), 41u);
+  ASSERT_EQ(j["area_above_m2"].size(), 3u);
+  ASSERT_EQ(j["area_above_m2"][0].size(), 41u);
+  const double full = j["side_clearance_m"].get<double>() * j["throat_circumference_m"].get<double>();
+  EXPECT_NEAR(j["side_clearance_m"].get<double>(), 0.03e-3, 1e-12);
+  // Pushed down at M = 0 (index 20): open above, closed below; pushed up: the reverse.
+  EXPECT_NEAR(j["area_above_m2"][0][20].get<double>(), full, 1e-3 * full);
+  EXPECT_NEAR(j["area_below_m2"][2][20].get<double>(), full, 1e-3 * full);
+  const std::string csv = read(out / "areas.csv");
+  EXPECT_EQ(csv.rfind("axial_force_N,twisting_moment_Nm,area_above_m2,area_below_m2", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 41);
+  fs::remove_all(out);
+  fs::remove_all(dir);
+}
+
+TEST(RingCli, PositionPrintsAndWritesTheRingPosition) {
+  const fs::path out = fresh_dir("position");
+  const std::string c = std::string(kCasesDir) + "/second_ring_taper_bevel.toml";
+  const CommandResult r = run("position " + c + " --force 10.47 --moment 0.2276 --json " + (out / "p.json").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("gap_outer_top_m"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(read(out / "p.json"));
+  EXPECT_EQ(j["sections"].size(), 181u);
+  for (const char* k : {"theta_rad", "twist_rad", "centroid_dr_m", "centroid_dz_m", "gap_outer_top_m",
+                        "gap_inner_top_m", "gap_outer_bottom_m", "gap_inner_bottom_m"})
+    EXPECT_TRUE(j["sections"][0].contains(k)) << k;
+  EXPECT_GT(j["contact_iterations"].get<int>(), 0);
+  EXPECT_GT(j["area_below_m2"].get<double>(), 0.0);
+  fs::remove_all(out);
+}
+
+// Each bad input: exit != 0, a message naming the file, a line and the field, no output.
+struct BadInput {
+  const char* what;
+  const char* from;
+  const char* to;
+  const char* field;
+};
+
+class RingCliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(RingCliBadInput, IsAClearErrorAndWritesNothing) {
+  const BadInput& b = GetParam();
+  const fs::path dir = fresh_dir(std::string("bad_") + b.what);
+  const fs::path c = edited_case(dir, b.from, b.to);
+  const fs::path out = dir / "out";
+  const CommandResult r = run("areas " + c.string() + " --out " + out.string());
+  EXPECT_NE(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(b.field), std::string::npos) << r.output;
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("case\\.toml:[0-9]+:"))) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "output written for bad input";
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, RingCliBadInput,
+    ::testing::Values(
+        BadInput{"ring_higher_than_groove", "height_mm = 1.53", "height_mm = 1.45", "groove.height_mm"},
+        BadInput{"negative_modulus", "youngs_modulus_GPa = 160", "youngs_modulus_GPa = -160",
+                 "material.youngs_modulus_GPa"},
+        BadInput{"grid_of_one_point", "axial_force_N = { min = -160.0, max = 160.0, points = 41 }",
+                 "axial_force_N = { min = -160.0, max = 160.0, points = 1 }", "areas.axial_force_N.points"},
+        BadInput{"unknown_field", "radial_width_mm = 3.7", "radial_width_mm = 3.7\nradial_widht_mm = 3.7",
+                 "ring.radial_widht_mm"},
+        BadInput{"self_intersecting_polygon",
+                 "radial_width_mm = 3.7\nheight_mm = 1.50\nend_gap_mm = 0.20            # installed (closed) end gap\n\n"
+                 "[ring.face]\nshape = \"barrel\"             # \"flat\", \"taper\" or \"barrel\"\n"
+                 "barrel_drop_mm = 0.008       # radial recess of both face edges from the apex\n"
+                 "barrel_apex_height_mm = 0.75 # apex at mid-height: no twisting moment from ring tension",
+                 "end_gap_mm = 0.2\n[ring.polygon]\npoints_mm = [[0, 0], [3.7, 1.5], [3.7, 0], [0, 1.5]]\nouter_top = 1\n"
+                 "outer_bottom = 2\ninner_top = 3\ninner_bottom = 0\nliner_contact_mm = [3.7, 0.75]",
+                 "ring.polygon.points_mm"},
+        BadInput{"bad_shape_name", "shape = \"barrel\"", "shape = \"round\"", "ring.face.shape"},
+        BadInput{"toml_syntax", "poisson_ratio = 0.28", "poisson_ratio = = 0.28", "TOML syntax error"}),
+    [](const ::testing::TestParamInfo<BadInput>& i) { return std::string(i.param.what); });
+
+TEST(RingCli, MissingCaseFileFails) {
+  const CommandResult r = run("areas /nonexistent/case.toml");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("case.toml"), std::string::npos) << r.output;
+}
+
+}  // namespace
