@@ -43,6 +43,7 @@ endif()
 # --- modules (dependencies point one way: app -> verify -> fea) ----------------
 add_subdirectory(fea)
 add_subdirectory(mesh)
+add_subdirectory(ringgas)
 add_subdirectory(verify)
 add_subdirectory(app)
 

@@ -1,0 +1,72 @@
+#pragma once
+// The coupled gas / ring cycle (SPEC 4, seed Chapter 2 and Chapter 5 "Engine cycle analysis").
+//
+// Integrates the gas network and the rings over crank angle with CVODE (stiff BDF; tiny groove
+// volumes behind large flank areas make the system stiff), cycle after cycle until the state at
+// the end of a cycle matches its start.
+//
+// Rings in no-twist mode carry an axial state (x above the lower flank, v) with three discrete
+// modes: floating (m x'' = F, Eq. 9), seated on the lower flank, seated on the upper flank.
+// Root finding locates impacts (restitution v+ = -e v-, Eq. 16; below kStickVelocity_m_s the ring
+// stays seated) and lift-off (the net force pulling away exceeds the adhesion, Eq. 15).
+//
+// Rings in twist mode are quasi-static: at every instant the total axial force F and twisting
+// moment M (gas pressure on the four faces, inertia m d2s/dt2, liner friction and its moment
+// about the centroid) give the flow areas from the area matrices (Eq. 45, clamped outside the
+// grid). Such a ring has no axial state: squeeze and adhesion damping act only on no-twist
+// rings. Its plotted position is the scaled area ratio x = A_below / (A_above + A_below) d_gr
+// (Eq. 84 with the labels chosen so that x is the height above the lower flank, equal to the
+// no-twist position of a flat ring).
+#include <string>
+#include <vector>
+
+#include "ringgas/engine_case.hpp"
+#include "ringgas/ode_integrator.hpp"
+
+namespace ringtwist::ringgas {
+
+inline constexpr double kStickVelocity_m_s = 1e-3;
+
+struct RingState {
+  double position_m = 0.0;  ///< no-twist: x; twist: scaled area ratio (Eq. 84)
+  double axial_force_N = 0.0;
+  double twisting_moment_Nm = 0.0;
+  double area_above_m2 = 0.0;
+  double area_below_m2 = 0.0;
+  double collapse_area_m2 = 0.0;
+  bool clamped = false;  ///< (F, M) outside the area matrices
+};
+
+struct CycleRow {
+  double crank_angle_deg = 0.0;
+  double chamber_pressure_Pa = 0.0;
+  std::vector<double> volume_pressure_Pa;  ///< in volume order
+  std::vector<RingState> rings;
+  std::vector<double> path_mass_flow_kg_s;  ///< positive from the path's first node to its second
+};
+
+struct PathTotal {
+  std::string name, from, to;
+  double forward_kg = 0.0, backward_kg = 0.0;
+};
+
+struct CycleResult {
+  std::vector<std::string> volume_names;
+  std::vector<PathTotal> paths;        ///< totals over the last cycle
+  std::vector<CycleRow> rows;          ///< the last cycle, every output step
+  int cycles = 0;
+  bool converged = false;
+  std::vector<double> cycle_change;    ///< convergence measure after each cycle
+  double blowby_kg_per_cycle = 0.0;    ///< net mass into the crankcase
+  double backflow_kg_per_cycle = 0.0;  ///< mass from the top land back into the chamber
+  double blowby_L_per_min = 0.0;       ///< at 0 degC and 1 atm (normal litres)
+  double mass_residual_rel = 0.0;      ///< |change of stored mass - net boundary inflow| / throughput
+  std::vector<long> clamped_outputs;   ///< per ring: output steps with (F, M) off the grid
+  OdeStats ode;
+};
+
+/// Runs cycles until convergence (or the cap). Throws std::invalid_argument for bad input and
+/// OdeError if the integration fails.
+CycleResult run_cycles(const EngineCase& e);
+
+}  // namespace ringtwist::ringgas

@@ -1,0 +1,73 @@
+#pragma once
+// An engine operating point with its ring pack (SPEC 4.2): everything the cycle solver needs,
+// in SI units.
+//
+// Volumes (each at constant volume and temperature, Eq. 8): the top land (crevice above the top
+// ring), behind each ring (its groove), and the lands between rings. The chamber pressure is a
+// trace, the crankcase a constant. Paths: chamber <-> top land (the top-land clearance), and per
+// ring: over its upper flank (land above <-> groove), under its lower flank (groove <-> land
+// below), through its end gap and, when it collapses, past its face (land above <-> land below).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh/ring_case.hpp"
+#include "ringgas/area_interpolation.hpp"
+#include "ringgas/orifice_flow.hpp"
+#include "ringgas/piston_kinematics.hpp"
+#include "ringgas/pressure_trace.hpp"
+
+namespace ringtwist::ringgas {
+
+enum class RingMode {
+  NoTwist,  ///< axial dynamics (Eq. 9-16): position x in the groove, flow areas from x
+  Twist,    ///< quasi-static twisted ring: areas from its area matrices at (F, M) (Eq. 45)
+};
+
+struct RingInPack {
+  std::string name;
+  RingMode mode = RingMode::NoTwist;
+  mesh::RingCase ring;                     ///< section, material, tension, groove, bore
+  double mass_kg = 0.0;
+  double end_gap_area_m2 = 0.0;
+  double groove_volume_m3 = 0.0;           ///< behind the ring
+  double groove_temperature_K = 400.0;
+  double land_below_volume_m3 = 0.0;       ///< the land under this ring (unused for the last)
+  double land_below_temperature_K = 400.0;
+  double restitution = 0.3;                ///< Eq. 16, in [0, 1]
+  double squeeze_factor = 0.0;             ///< f_s of Eq. 14, in [0, 1]
+  double adhesion_factor = 0.0;            ///< f_a of Eq. 15, in [0, 1]
+  double min_film_m = 1e-6;                ///< film thickness at contact for Eq. 14
+  std::optional<AreaTable> areas;          ///< required in twist mode
+};
+
+struct CycleOptions {
+  double convergence_tolerance = 1e-4;  ///< cycle-to-cycle change of pressures (/ peak) and positions (/ d_gr)
+  int max_cycles = 40;
+  double output_step_deg = 0.5;
+  double relative_tolerance = 1e-6;     ///< CVODE
+  double max_step_deg = 1.0;            ///< CVODE step limit (resolves the pressure trace)
+};
+
+struct EngineCase {
+  std::string name;
+  CrankGeometry crank;
+  double bore_m = 0.0;
+  double speed_rpm = 0.0;
+  GasProperties gas;
+  PressureTrace chamber;
+  double chamber_gas_temperature_K = 450.0;  ///< of gas entering the top land from the chamber
+  double crankcase_pressure_Pa = 101325.0;
+  double crankcase_temperature_K = 360.0;
+  double top_land_volume_m3 = 0.0;
+  double top_land_temperature_K = 450.0;
+  double top_land_flow_area_m2 = 0.0;  ///< chamber <-> top land (top-land clearance annulus)
+  double oil_viscosity_Pa_s = 0.01;
+  std::vector<RingInPack> rings;        ///< 1 to 3, top first
+  CycleOptions cycle;
+};
+
+/// Throws std::invalid_argument naming the field (e.g. "rings[1].mass_g") and allowed range.
+void validate(const EngineCase& e);
+
+}  // namespace ringtwist::ringgas

@@ -1,0 +1,65 @@
+#pragma once
+// A stiff ODE integrator with event location: SUNDIALS CVODE (variable-order BDF, Newton with a
+// dense finite-difference Jacobian) and its root finding, wrapped for a hybrid system whose
+// discrete state may change at a root (an impact, a lift-off): the system's on_roots() then
+// edits the state and the integrator restarts from there.
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+namespace ringtwist::ringgas {
+
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  [[nodiscard]] virtual int size() const = 0;
+  /// dy/dt at (t, y). Must not throw; return false for a recoverable failure (CVODE retries
+  /// with a smaller step).
+  virtual bool rhs(double t, const double* y, double* dydt) = 0;
+  [[nodiscard]] virtual int root_count() const { return 0; }
+  /// Root functions g_k(t, y); a sign change of g_k is an event.
+  virtual void roots(double /*t*/, const double* /*y*/, double* /*g*/) {}
+  /// Called at an event with the state at the root (editable) and which roots fired (+1 rising,
+  /// -1 falling, 0 none). Returns true if the state or the discrete mode changed.
+  virtual bool on_roots(double /*t*/, std::vector<double>& /*y*/, const std::vector<int>& /*fired*/) { return false; }
+};
+
+struct OdeOptions {
+  double relative_tolerance = 1e-6;
+  std::vector<double> absolute_tolerance;  ///< one per component
+  double max_step = 0.0;                   ///< 0: unlimited
+  long max_steps_per_call = 200000;
+};
+
+struct OdeStats {
+  long steps = 0, rhs_evaluations = 0, events = 0, restarts = 0;
+};
+
+class OdeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class OdeIntegrator {
+ public:
+  OdeIntegrator(OdeSystem& system, const OdeOptions& options, double t0, const std::vector<double>& y0);
+  ~OdeIntegrator();
+  OdeIntegrator(const OdeIntegrator&) = delete;
+  OdeIntegrator& operator=(const OdeIntegrator&) = delete;
+
+  /// Integrates to t_out (handling every event on the way); returns y(t_out).
+  const std::vector<double>& advance_to(double t_out);
+  /// Replaces the state at the current time (e.g. at the start of a new cycle).
+  void reset(double t, const std::vector<double>& y);
+  [[nodiscard]] double time() const { return t_; }
+  [[nodiscard]] const std::vector<double>& state() const { return y_; }
+  [[nodiscard]] OdeStats stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double t_ = 0.0;
+  std::vector<double> y_;
+};
+
+}  // namespace ringtwist::ringgas
