@@ -1,5 +1,6 @@
 #include "app/area_matrix_io.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -56,7 +57,7 @@ std::string area_matrices_csv(const mesh::AreaMatrices& a) {
   return s.str();
 }
 
-mesh::AreaMatrices read_area_matrices_json(const std::string& file) {
+mesh::AreaMatrices read_area_matrices_json(const std::string& file, AreaMatricesRing* ring) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file + ": cannot open the area-matrix file");
   nlohmann::json j;
@@ -78,6 +79,15 @@ mesh::AreaMatrices read_area_matrices_json(const std::string& file) {
     a.side_clearance_m = need("side_clearance_m").get<double>();
     a.throat_circumference_m = need("throat_circumference_m").get<double>();
     if (j.contains("static_twist_mean_rad")) a.static_twist_mean_rad = j["static_twist_mean_rad"].get<double>();
+    if (ring) {
+      const nlohmann::json& r = need("ring");
+      ring->radial_width_m = r.at("radial_width_m").get<double>();
+      ring->height_m = r.at("height_m").get<double>();
+      ring->groove_height_m = r.at("groove_height_m").get<double>();
+      ring->bore_diameter_m = r.at("bore_diameter_m").get<double>();
+      ring->end_gap_m = r.at("end_gap_m").get<double>();
+      ring->tangential_force_N = r.at("tangential_force_N").get<double>();
+    }
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(file + ": wrong type of a field: " + e.what());
   }
@@ -90,6 +100,23 @@ mesh::AreaMatrices read_area_matrices_json(const std::string& file) {
   }
   a.floating.assign(nf, std::vector<char>(nm, 0));
   return a;
+}
+
+void check_area_matrices_ring(const std::string& file, const AreaMatricesRing& r, const mesh::RingCase& c) {
+  const struct {
+    const char* what;
+    double file_value, case_value;
+  } checks[] = {{"radial width [m]", r.radial_width_m, c.section.radial_width_m},
+                {"ring height [m]", r.height_m, c.section.height_m},
+                {"groove height [m]", r.groove_height_m, c.groove.height_m},
+                {"bore diameter [m]", r.bore_diameter_m, c.bore_diameter_m},
+                {"end gap [m]", r.end_gap_m, c.end_gap_m},
+                {"tangential force [N]", r.tangential_force_N, c.tangential_force_N}};
+  for (const auto& k : checks)
+    if (std::abs(k.file_value - k.case_value) > 1e-9 * std::max(std::abs(k.case_value), 1e-12))
+      throw std::runtime_error(file + ": the area matrices were computed for a different ring: " + k.what + " " +
+                               std::to_string(k.file_value) + " in the file, " + std::to_string(k.case_value) +
+                               " in the ring case; recompute them with `ringtwist areas`");
 }
 
 }  // namespace ringtwist::app

@@ -15,7 +15,16 @@ namespace ringtwist::app {
 std::string area_matrices_json(const mesh::AreaMatrices& a, const mesh::RingCase& c);
 std::string area_matrices_csv(const mesh::AreaMatrices& a);
 
+/// The ring an areas.json was computed for (its "ring" block).
+struct AreaMatricesRing {
+  double radial_width_m = 0, height_m = 0, groove_height_m = 0, bore_diameter_m = 0, end_gap_m = 0,
+         tangential_force_N = 0;
+};
+
 /// Reads areas.json (as written above). Throws std::runtime_error naming the file and field.
-mesh::AreaMatrices read_area_matrices_json(const std::string& file);
+mesh::AreaMatrices read_area_matrices_json(const std::string& file, AreaMatricesRing* ring = nullptr);
+
+/// Throws std::runtime_error if `ring` (from an areas.json) is not the ring of case `c`.
+void check_area_matrices_ring(const std::string& file, const AreaMatricesRing& ring, const mesh::RingCase& c);
 
 }  // namespace ringtwist::app

@@ -5,6 +5,7 @@
 #include <exception>
 #include <iostream>
 
+#include "app/cycle_command.hpp"
 #include "app/ring_commands.hpp"
 #include "app/verify_command.hpp"
 
@@ -17,6 +18,8 @@ int main(int argc, char** argv) {
   ringtwist::app::AreasOptions areas_options;
   ringtwist::app::PositionOptions position_options;
   ringtwist::app::add_ring_commands(app, areas_options, position_options, exit_code);
+  ringtwist::app::CycleOptionsCli cycle_options;
+  ringtwist::app::add_cycle_command(app, cycle_options, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

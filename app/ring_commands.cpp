@@ -8,6 +8,7 @@
 #include "app/area_matrix_io.hpp"
 #include "app/atomic_write.hpp"
 #include "app/progress_bar.hpp"
+#include "app/ring_position_io.hpp"
 #include "app/ring_case_file.hpp"
 #include "mesh/area_matrix.hpp"
 #include "mesh/ring_model.hpp"
@@ -15,30 +16,7 @@
 namespace ringtwist::app {
 
 namespace {
-constexpr const char* kSignNote =
-    "Signs: axial force positive up (toward the combustion chamber); twisting moment and twist "
-    "positive when they lift the ring's outer (liner-side) edge and lower its inner edge.";
 
-nlohmann::json position_json(const mesh::RingPosition& p) {
-  nlohmann::json j;
-  j["axial_force_N"] = p.axial_force_N;
-  j["twisting_moment_Nm"] = p.twisting_moment_Nm;
-  j["area_above_m2"] = p.area_above_m2;
-  j["area_below_m2"] = p.area_below_m2;
-  j["contact_iterations"] = p.contact_iterations;
-  j["flank_contacts"] = p.flank_contacts;
-  j["floating"] = p.floating;
-  j["max_penetration_m"] = p.max_penetration_m;
-  nlohmann::json s = nlohmann::json::array();
-  for (const mesh::SectionPosition& x : p.sections)
-    s.push_back({{"theta_rad", x.theta_rad}, {"twist_rad", x.twist_rad}, {"centroid_dr_m", x.centroid_dr_m},
-                 {"centroid_dz_m", x.centroid_dz_m}, {"gap_outer_top_m", x.gap_outer_top_m},
-                 {"gap_inner_top_m", x.gap_inner_top_m}, {"gap_outer_bottom_m", x.gap_outer_bottom_m},
-                 {"gap_inner_bottom_m", x.gap_inner_bottom_m}});
-  j["sections"] = s;
-  j["conventions"] = kSignNote;
-  return j;
-}
 }  // namespace
 
 void add_ring_commands(CLI::App& app, AreasOptions& a, PositionOptions& p, int& exit_code) {

@@ -22,6 +22,7 @@ enum class Seat { Floating, Lower, Upper };
 struct PackRing {
   const RingInPack* spec = nullptr;
   RingSectionGeometry geometry;
+  FaceLoadResponse face_loads;       ///< per unit pressure of each volume
   double clearance_m = 0.0;          ///< d_gr
   double throat_top_m = 0.0;         ///< flow length of the upper flank when flat (inner corner)
   double throat_bottom_m = 0.0;
@@ -81,6 +82,12 @@ class PackModel : public OdeSystem {
   }
 
   int size() const override { return size_; }
+  std::vector<int> quadrature_components() const override {
+    std::vector<int> q;
+    const int first = net_.state_size() - 2 * net_.path_count();
+    for (int k = first; k < net_.state_size(); ++k) q.push_back(k);
+    return q;
+  }
   int root_count() const override { return 2 * static_cast<int>(rings_.size()); }
   const GasNetwork& network() const { return net_; }
   int chamber_path() const { return path_chamber_; }
@@ -109,6 +116,7 @@ class PackModel : public OdeSystem {
   std::vector<double> absolute_tolerances(double rel) const {
     std::vector<double> a = net_.state_scale();
     for (double& v : a) v *= rel;
+    a.resize(static_cast<std::size_t>(size_), 0.0);
     for (const PackRing& pr : rings_)
       if (pr.state >= 0) {
         a[pr.state] = 1e-6 * pr.clearance_m;
@@ -140,7 +148,7 @@ class PackModel : public OdeSystem {
       const PackRing& pr = rings_[k];
       const RingInPack& r = *pr.spec;
       const double pa = p_[pr.above], pg = p_[pr.behind], pb = p_[pr.below];
-      const FaceLoads L = face_pressure_loads(pr.geometry, {pa, pb, pg});
+      const FaceLoads L = pr.face_loads({pa, pb, pg});
       const double inertia = r.mass_kg * a_down;  // +m d2s/dt2 up (SPEC 4.1)
       double x = 0.0, v = 0.0;
       if (pr.state >= 0) { x = y[pr.state]; v = y[pr.state + 1]; }
@@ -282,6 +290,7 @@ class PackModel : public OdeSystem {
     pr.contact_lever_m = g.liner_contact.x() - g.centroid.x();
     pr.I_zz_m4 = m.I_zz_m4;
     pr.centroid_radius_m = g.centroid.x();
+    pr.face_loads = FaceLoadResponse(g);
   }
 
   EngineCase e_;
@@ -295,18 +304,21 @@ class PackModel : public OdeSystem {
   long impacts_ = 0;
 };
 
-// Largest change over a cycle: volume pressures relative to the peak chamber pressure, ring
-// positions relative to their clearance.
-double cycle_change(const PackModel& m, const std::vector<double>& a, const std::vector<double>& b, double p_ref) {
+// Change over a cycle in units of its tolerance (<= 1: converged): volume pressures relative
+// to the peak chamber pressure against the case's tolerance, ring positions against
+// kPositionTolerance of their clearance (a ring bouncing at the cycle's end differs by a
+// fraction of a micrometre from cycle to cycle).
+double cycle_change(const PackModel& m, const std::vector<double>& a, const std::vector<double>& b, double p_ref,
+                    double tol) {
   const GasNetwork& net = m.network();
   std::vector<double> bp(static_cast<std::size_t>(net.node_count()), 1e5), pa, pb, T;
   net.node_states(a.data(), bp, pa, T);
   net.node_states(b.data(), bp, pb, T);
   double d = 0.0;
   for (int i = 0; i < net.node_count(); ++i)
-    if (!net.is_boundary(i)) d = std::max(d, std::abs(pa[i] - pb[i]) / p_ref);
+    if (!net.is_boundary(i)) d = std::max(d, std::abs(pa[i] - pb[i]) / (p_ref * tol));
   for (const PackRing& r : m.rings())
-    if (r.state >= 0) d = std::max(d, std::abs(a[r.state] - b[r.state]) / r.clearance_m);
+    if (r.state >= 0) d = std::max(d, std::abs(a[r.state] - b[r.state]) / (kPositionTolerance * r.clearance_m));
   return d;
 }
 }  // namespace
@@ -352,7 +364,7 @@ CycleResult run_cycles(const EngineCase& e) {
     record(0.0, y);
     for (int i = 1; i <= outputs; ++i) {
       const double t = i == outputs ? cycle_time : i * dt_out;
-      y = ode.advance_to(t);
+      y = ode.advance_to(t, i == outputs);
       if (i < outputs) record(t, y);
     }
     // Mass balance of the cycle.
@@ -373,9 +385,9 @@ CycleResult run_cycles(const EngineCase& e) {
     res.rows = std::move(rows);
     res.clamped_outputs = clamped;
     res.cycles = cycle;
-    const double change = cycle_change(model, start, y, p_ref);
+    const double change = cycle_change(model, start, y, p_ref, e.cycle.convergence_tolerance);
     res.cycle_change.push_back(change);
-    if (cycle >= 2 && change < e.cycle.convergence_tolerance) {
+    if (cycle >= 2 && change <= 1.0) {
       res.converged = true;
       break;
     }

@@ -26,6 +26,8 @@
 namespace ringtwist::ringgas {
 
 inline constexpr double kStickVelocity_m_s = 1e-3;
+/// Cycle convergence of ring positions, as a fraction of the side clearance.
+inline constexpr double kPositionTolerance = 1e-2;
 
 struct RingState {
   double position_m = 0.0;  ///< no-twist: x; twist: scaled area ratio (Eq. 84)
@@ -56,7 +58,7 @@ struct CycleResult {
   std::vector<CycleRow> rows;          ///< the last cycle, every output step
   int cycles = 0;
   bool converged = false;
-  std::vector<double> cycle_change;    ///< convergence measure after each cycle
+  std::vector<double> cycle_change;    ///< change over each cycle / its tolerance (<= 1: converged)
   double blowby_kg_per_cycle = 0.0;    ///< net mass into the crankcase
   double backflow_kg_per_cycle = 0.0;  ///< mass from the top land back into the chamber
   double blowby_L_per_min = 0.0;       ///< at 0 degC and 1 atm (normal litres)

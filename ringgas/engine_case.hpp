@@ -42,7 +42,9 @@ struct RingInPack {
 };
 
 struct CycleOptions {
-  double convergence_tolerance = 1e-4;  ///< cycle-to-cycle change of pressures (/ peak) and positions (/ d_gr)
+  /// Cycle-to-cycle change of the volume pressures over the peak chamber pressure (ring
+  /// positions: 1 % of their clearance, cycle_solver.hpp).
+  double convergence_tolerance = 1e-4;
   int max_cycles = 40;
   double output_step_deg = 0.5;
   double relative_tolerance = 1e-6;     ///< CVODE

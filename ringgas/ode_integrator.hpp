@@ -22,6 +22,9 @@ class OdeSystem {
   /// Called at an event with the state at the root (editable) and which roots fired (+1 rising,
   /// -1 falling, 0 none). Returns true if the state or the discrete mode changed.
   virtual bool on_roots(double /*t*/, std::vector<double>& /*y*/, const std::vector<int>& /*fired*/) { return false; }
+  /// Components that no right-hand side depends on (running integrals such as cumulative
+  /// flows): the finite-difference Jacobian skips their (zero) columns.
+  [[nodiscard]] virtual std::vector<int> quadrature_components() const { return {}; }
 };
 
 struct OdeOptions {
@@ -29,6 +32,9 @@ struct OdeOptions {
   std::vector<double> absolute_tolerance;  ///< one per component
   double max_step = 0.0;                   ///< 0: unlimited
   long max_steps_per_call = 200000;
+  /// Newton convergence coefficient (CVODE's default 0.1). Smaller values keep linear
+  /// invariants such as total mass closer to round-off.
+  double nonlinear_convergence = 0.0;
 };
 
 struct OdeStats {
@@ -47,16 +53,19 @@ class OdeIntegrator {
   OdeIntegrator(const OdeIntegrator&) = delete;
   OdeIntegrator& operator=(const OdeIntegrator&) = delete;
 
-  /// Integrates to t_out (handling every event on the way); returns y(t_out).
-  const std::vector<double>& advance_to(double t_out);
+  /// Integrates to t_out (handling every event on the way); returns y(t_out). With
+  /// `stop_exactly` the last step ends at t_out (needed before the state is edited or the
+  /// integration restarted); otherwise y(t_out) is interpolated and stepping goes on freely.
+  const std::vector<double>& advance_to(double t_out, bool stop_exactly = true);
   /// Replaces the state at the current time (e.g. at the start of a new cycle).
   void reset(double t, const std::vector<double>& y);
   [[nodiscard]] double time() const { return t_; }
   [[nodiscard]] const std::vector<double>& state() const { return y_; }
   [[nodiscard]] OdeStats stats() const;
 
+  struct Impl;  ///< CVODE handles (public only for the C callbacks in the .cpp)
+
  private:
-  struct Impl;
   std::unique_ptr<Impl> impl_;
   double t_ = 0.0;
   std::vector<double> y_;

@@ -13,8 +13,9 @@ double flow_at_ratio(double p1, double T1, double r, double A, const GasProperti
   const double rc = critical_pressure_ratio(gm);
   if (r < rc) r = rc;
   const double c = g.discharge_coefficient * A * std::sqrt(2.0 * gm / (g.gas_constant_J_per_kgK * (gm - 1.0)));
-  const double term = 1.0 - std::pow(r, (gm - 1.0) / gm);
-  return c * p1 / std::sqrt(T1) * std::pow(r, 1.0 / gm) * std::sqrt(term > 0.0 ? term : 0.0);
+  const double lr = std::log(r);  // r^a = exp(a ln r): one log for both powers
+  const double term = 1.0 - std::exp((gm - 1.0) / gm * lr);
+  return c * p1 / std::sqrt(T1) * std::exp(lr / gm) * std::sqrt(term > 0.0 ? term : 0.0);
 }
 }  // namespace
 

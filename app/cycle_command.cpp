@@ -1,0 +1,169 @@
+#include "app/cycle_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/atomic_write.hpp"
+#include "app/engine_case_file.hpp"
+#include "app/ring_position_io.hpp"
+#include "mesh/ring_model.hpp"
+#include "ringgas/cycle_solver.hpp"
+
+namespace ringtwist::app {
+
+namespace {
+std::string column_name(std::string s) {
+  for (char& c : s)
+    if (c == ' ' || c == '-' || c == '(' || c == ')') c = '_';
+  std::string out;
+  for (char c : s)
+    if (!(c == '_' && !out.empty() && out.back() == '_')) out += c;
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out;
+}
+
+std::string cycle_csv(const ringgas::EngineCase& e, const ringgas::CycleResult& r) {
+  std::ostringstream s;
+  s << "crank_angle_deg,p_chamber_Pa";
+  for (const std::string& v : r.volume_names) s << ",p_" << column_name(v) << "_Pa";
+  for (const ringgas::RingInPack& ring : e.rings) {
+    const std::string n = column_name(ring.name);
+    s << "," << n << (ring.mode == ringgas::RingMode::Twist ? "_scaled_area_ratio_m" : "_position_m") << ","
+      << n << "_axial_force_N," << n << "_twisting_moment_Nm," << n << "_area_above_m2," << n << "_area_below_m2";
+  }
+  for (const ringgas::PathTotal& p : r.paths) s << ",mdot_" << column_name(p.name) << "_kg_s";
+  s << "\n";
+  char b[48];
+  auto put = [&](double v) {
+    std::snprintf(b, sizeof b, ",%.9g", v);
+    s << b;
+  };
+  for (const ringgas::CycleRow& row : r.rows) {
+    std::snprintf(b, sizeof b, "%.4f", row.crank_angle_deg);
+    s << b;
+    put(row.chamber_pressure_Pa);
+    for (double p : row.volume_pressure_Pa) put(p);
+    for (const ringgas::RingState& st : row.rings) {
+      put(st.position_m);
+      put(st.axial_force_N);
+      put(st.twisting_moment_Nm);
+      put(st.area_above_m2);
+      put(st.area_below_m2);
+    }
+    for (double m : row.path_mass_flow_kg_s) put(m);
+    s << "\n";
+  }
+  return s.str();
+}
+
+nlohmann::json summary_json(const ringgas::EngineCase& e, const ringgas::CycleResult& r, double seconds) {
+  nlohmann::json j;
+  j["case"] = e.name;
+  j["cycles"] = r.cycles;
+  j["converged"] = r.converged;
+  j["cycle_change_over_tolerance"] = r.cycle_change;
+  j["blowby_kg_per_cycle"] = r.blowby_kg_per_cycle;
+  j["blowby_L_per_min"] = r.blowby_L_per_min;
+  j["blowby_L_per_min_note"] = "normal litres: gas at 0 degC and 1 atm (101.325 kPa)";
+  j["backflow_kg_per_cycle"] = r.backflow_kg_per_cycle;
+  j["mass_residual_rel"] = r.mass_residual_rel;
+  nlohmann::json paths = nlohmann::json::array();
+  for (const ringgas::PathTotal& p : r.paths)
+    paths.push_back({{"name", p.name}, {"from", p.from}, {"to", p.to}, {"forward_kg_per_cycle", p.forward_kg},
+                     {"backward_kg_per_cycle", p.backward_kg}, {"net_kg_per_cycle", p.forward_kg - p.backward_kg}});
+  j["paths"] = paths;
+  nlohmann::json rings = nlohmann::json::array();
+  for (std::size_t k = 0; k < e.rings.size(); ++k) {
+    double peak_F = 0, peak_M = 0;
+    for (const ringgas::CycleRow& row : r.rows) {
+      peak_F = std::max(peak_F, std::abs(row.rings[k].axial_force_N));
+      peak_M = std::max(peak_M, std::abs(row.rings[k].twisting_moment_Nm));
+    }
+    rings.push_back({{"name", e.rings[k].name},
+                     {"mode", e.rings[k].mode == ringgas::RingMode::Twist ? "twist" : "no_twist"},
+                     {"mass_kg", e.rings[k].mass_kg},
+                     {"outputs_off_area_grid", r.clamped_outputs[k]},
+                     {"peak_abs_axial_force_N", peak_F},
+                     {"peak_abs_twisting_moment_Nm", peak_M}});
+  }
+  j["rings"] = rings;
+  j["peak_chamber_pressure_Pa"] = e.chamber.peak_Pa();
+  j["speed_rpm"] = e.speed_rpm;
+  j["integrator"] = {{"steps", r.ode.steps}, {"rhs_evaluations", r.ode.rhs_evaluations}, {"events", r.ode.events}};
+  j["wall_time_s"] = seconds;
+  j["conventions"] = "SI units; crank angle 0 = TDC at the start of intake; mass flow positive from a path's "
+                     "'from' volume to its 'to' volume; " + std::string(kSignNote);
+  return j;
+}
+
+// F and M of ring k at a crank angle, linearly between the output rows (periodic).
+std::pair<double, double> loads_at(const ringgas::CycleResult& r, std::size_t k, double deg) {
+  double a = std::fmod(deg, 720.0);
+  if (a < 0) a += 720.0;
+  const std::size_t n = r.rows.size();
+  const double step = 720.0 / static_cast<double>(n);
+  const std::size_t i = static_cast<std::size_t>(a / step) % n, j = (i + 1) % n;
+  const double t = (a - r.rows[i].crank_angle_deg) / step;
+  const auto& s0 = r.rows[i].rings[k];
+  const auto& s1 = r.rows[j].rings[k];
+  return {s0.axial_force_N + t * (s1.axial_force_N - s0.axial_force_N),
+          s0.twisting_moment_Nm + t * (s1.twisting_moment_Nm - s0.twisting_moment_Nm)};
+}
+}  // namespace
+
+void add_cycle_command(CLI::App& app, CycleOptionsCli& o, int& exit_code) {
+  CLI::App* cmd = app.add_subcommand(
+      "cycle", std::string("Run the coupled gas / ring cycle of an engine case until cyclic convergence; writes "
+                           "DIR/cycle.csv and DIR/summary.json. ") + kSignNote);
+  cmd->add_option("case", o.case_file, "Engine case file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", o.out_dir, "Output directory")->capture_default_str();
+  cmd->add_option("--positions", o.positions_deg, "Crank angles [deg] for the FE ring-position post-pass")
+      ->delimiter(',');
+  cmd->add_option("--threads", o.threads, "Threads for area matrices computed on the fly (0: all cores)");
+  cmd->callback([&o, &exit_code] { exit_code = run_cycle(o); });
+}
+
+int run_cycle(const CycleOptionsCli& o) {
+  for (double a : o.positions_deg)
+    if (!std::isfinite(a)) throw std::runtime_error("--positions: crank angles must be finite numbers");
+  EngineCaseReadOptions ro;
+  ro.area_threads = o.threads;
+  const ringgas::EngineCase e = read_engine_case(o.case_file, ro);
+  const auto t0 = std::chrono::steady_clock::now();
+  const ringgas::CycleResult r = ringgas::run_cycles(e);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::string positions;
+  if (!o.positions_deg.empty()) {
+    nlohmann::json pj;
+    pj["crank_angle_deg"] = o.positions_deg;
+    pj["rings"] = nlohmann::json::array();
+    for (std::size_t k = 0; k < e.rings.size(); ++k) {
+      mesh::RingModel model(e.rings[k].ring);
+      nlohmann::json list = nlohmann::json::array();
+      for (double a : o.positions_deg) {
+        const auto [F, M] = loads_at(r, k, a);
+        nlohmann::json p = position_json(model.solve(F, M));
+        p["crank_angle_deg"] = a;
+        list.push_back(p);
+      }
+      pj["rings"].push_back({{"name", e.rings[k].name}, {"positions", list}});
+    }
+    positions = pj.dump(1) + "\n";
+  }
+  const std::filesystem::path dir(o.out_dir);
+  write_file_atomically(dir / "cycle.csv", cycle_csv(e, r));
+  if (!positions.empty()) write_file_atomically(dir / "positions.json", positions);
+  write_file_atomically(dir / "summary.json", summary_json(e, r, seconds).dump(1) + "\n");
+  std::printf("%s: %d cycles (%s), %.2f s\n", e.name.c_str(), r.cycles, r.converged ? "converged" : "NOT converged",
+              seconds);
+  std::printf("blow-by %.4g mg/cycle = %.4g L/min (0 degC, 1 atm); back flow %.4g mg/cycle; mass residual %.2e\n",
+              r.blowby_kg_per_cycle * 1e6, r.blowby_L_per_min, r.backflow_kg_per_cycle * 1e6, r.mass_residual_rel);
+  std::printf("wrote %s\n", dir.c_str());
+  return r.converged ? 0 : 3;
+}
+
+}  // namespace ringtwist::app

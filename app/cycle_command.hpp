@@ -1,0 +1,22 @@
+#pragma once
+// `ringtwist cycle CASE [--out DIR] [--positions DEG,DEG,...]`: the coupled gas / ring cycle of
+// an engine case; writes DIR/cycle.csv (one row per output crank angle of the converged cycle)
+// and DIR/summary.json, and with --positions the FE ring positions at those crank angles
+// (DIR/positions.json).
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+namespace ringtwist::app {
+
+struct CycleOptionsCli {
+  std::string case_file;
+  std::string out_dir = "out";
+  std::vector<double> positions_deg;
+  int threads = 0;
+};
+
+void add_cycle_command(CLI::App& app, CycleOptionsCli& o, int& exit_code);
+int run_cycle(const CycleOptionsCli& o);
+
+}  // namespace ringtwist::app

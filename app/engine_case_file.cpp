@@ -1,0 +1,193 @@
+#include "app/engine_case_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "app/area_matrix_io.hpp"
+#include "app/pressure_trace_csv.hpp"
+#include "app/ring_case_file.hpp"
+#include "app/toml_reader.hpp"
+#include "mesh/area_matrix.hpp"
+#include "mesh/cross_section.hpp"
+#include "mesh/polygon.hpp"
+
+namespace ringtwist::app {
+
+namespace {
+namespace fs = std::filesystem;
+constexpr double kInHg_Pa = 3386.389;
+constexpr double kMm = 1e-3, kMm2 = 1e-6, kMm3 = 1e-9;
+
+std::string relative_to(const std::string& base_file, const std::string& name) {
+  const fs::path p(name);
+  return p.is_absolute() ? name : (fs::path(base_file).parent_path() / p).string();
+}
+
+double positive(TableReader& t, const std::string& key, double scale) {
+  const double v = t.number(key, "> 0");
+  if (!(v > 0)) t.fail(key, "must be > 0, got " + std::to_string(v));
+  return v * scale;
+}
+
+double optional_value(TableReader& t, const std::string& key, double fallback, double scale = 1.0) {
+  const auto v = t.optional_number(key);
+  return v ? *v * scale : fallback;
+}
+
+ringgas::PressureTrace read_chamber(TableReader& ch, const std::string& file, const ringgas::EngineCase& e,
+                                    double compression_ratio) {
+  const std::string source = ch.string("source", {"generated", "trace"});
+  if (source == "trace") {
+    const auto trace_file = ch.optional_string("trace_file");
+    if (!trace_file) ch.fail("trace_file", "missing: source = \"trace\" needs a CSV file");
+    const std::string trace = relative_to(file, *trace_file);
+    if (ch.has("generated")) ch.fail("generated", "not used with source = \"trace\"");
+    try {
+      return read_pressure_trace_csv(trace);
+    } catch (const std::exception& ex) {
+      ch.fail("trace_file", ex.what());
+    }
+  }
+  TableReader g = ch.table("generated", true);
+  ringgas::FiringTraceParameters p;
+  p.bore_m = e.bore_m;
+  p.stroke_m = 2.0 * e.crank.crank_radius_m;
+  p.rod_length_m = e.crank.rod_length_m;
+  p.compression_ratio = compression_ratio;
+  const double vacuum = g.number("manifold_vacuum_inHg", "[0, 29]");
+  if (vacuum < 0 || vacuum > 29) g.fail("manifold_vacuum_inHg", "must be in [0, 29] inHg");
+  p.manifold_pressure_Pa = 101325.0 - vacuum * kInHg_Pa;
+  p.exhaust_pressure_Pa = optional_value(g, "exhaust_pressure_kPa", p.exhaust_pressure_Pa / 1e3, 1e3);
+  p.intake_temperature_K = optional_value(g, "intake_temperature_K", p.intake_temperature_K);
+  p.volumetric_efficiency = optional_value(g, "volumetric_efficiency", p.volumetric_efficiency);
+  p.air_fuel_ratio = optional_value(g, "air_fuel_ratio", p.air_fuel_ratio);
+  p.heat_released_fraction = optional_value(g, "heat_released_fraction", p.heat_released_fraction);
+  p.spark_deg = optional_value(g, "spark_deg", p.spark_deg);
+  p.burn_duration_deg = optional_value(g, "burn_duration_deg", p.burn_duration_deg);
+  p.exhaust_opening_deg = optional_value(g, "exhaust_opening_deg", p.exhaust_opening_deg);
+  p.gamma = e.gas.gamma;
+  p.gas_constant_J_per_kgK = e.gas.gas_constant_J_per_kgK;
+  g.reject_unknown();
+  try {
+    return ringgas::generate_firing_trace(p);
+  } catch (const std::exception& ex) {
+    g.fail("manifold_vacuum_inHg", ex.what());
+  }
+}
+
+ringgas::RingInPack read_ring(TableReader& r, const std::string& file, const EngineCaseReadOptions& o, bool last) {
+  ringgas::RingInPack ring;
+  ring.name = r.optional_string("name").value_or("ring");
+  const std::string case_file = relative_to(file, r.optional_string("case").value_or(""));
+  if (!r.has("case")) r.fail("case", "missing: the ring case file (TOML) of this ring");
+  if (!fs::exists(case_file)) r.fail("case", "no such file: " + case_file);
+  ring.ring = read_ring_case(case_file);
+  ring.mode = r.string("mode", {"twist", "no_twist"}) == "twist" ? ringgas::RingMode::Twist : ringgas::RingMode::NoTwist;
+  if (r.has("mass_g")) {
+    ring.mass_kg = positive(r, "mass_g", 1e-3);
+  } else {  // rho A times the centroid-line length
+    const mesh::CrossSection cs = mesh::make_cross_section(ring.ring.section);
+    const mesh::PolygonMoments m = mesh::polygon_moments(cs.polygon);
+    const double Rc = 0.5 * ring.ring.bore_diameter_m - cs.liner_contact.x() + m.centroid.x();
+    const double arc = 2.0 * (std::numbers::pi - ring.ring.end_gap_m / ring.ring.bore_diameter_m);
+    ring.mass_kg = ring.ring.material.density_kg_m3 * m.area_m2 * Rc * arc;
+  }
+  ring.end_gap_area_m2 = r.number("end_gap_area_mm2", ">= 0") * kMm2;
+  ring.groove_volume_m3 = positive(r, "groove_volume_mm3", kMm3);
+  ring.groove_temperature_K = positive(r, "groove_temperature_K", 1.0);
+  if (!last) {
+    ring.land_below_volume_m3 = positive(r, "land_below_volume_mm3", kMm3);
+    ring.land_below_temperature_K = positive(r, "land_below_temperature_K", 1.0);
+  }
+  ring.restitution = optional_value(r, "restitution", ring.restitution);
+  ring.squeeze_factor = optional_value(r, "squeeze_factor", ring.squeeze_factor);
+  ring.adhesion_factor = optional_value(r, "adhesion_factor", ring.adhesion_factor);
+  ring.min_film_m = optional_value(r, "min_film_um", ring.min_film_m * 1e6, 1e-6);
+  if (const auto areas = r.optional_string("areas_file")) {
+    const std::string af = relative_to(file, *areas);
+    try {
+      AreaMatricesRing id;
+      mesh::AreaMatrices m = read_area_matrices_json(af, &id);
+      check_area_matrices_ring(af, id, ring.ring);
+      ring.areas = ringgas::AreaTable(std::move(m));
+    } catch (const std::exception& ex) {
+      r.fail("areas_file", ex.what());
+    }
+  } else if (ring.mode == ringgas::RingMode::Twist) {
+    ring.areas = ringgas::AreaTable(mesh::compute_area_matrices(ring.ring, o.area_threads));
+  }
+  r.reject_unknown();
+  return ring;
+}
+}  // namespace
+
+ringgas::EngineCase read_engine_case(const std::string& file, const EngineCaseReadOptions& o) {
+  const toml::table doc = parse_toml_file(file);
+  TableReader root(&doc, file, "");
+  ringgas::EngineCase e;
+  TableReader eng = root.table("engine", true);
+  e.name = eng.optional_string("name").value_or("engine");
+  e.bore_m = positive(eng, "bore_mm", kMm);
+  e.crank.crank_radius_m = 0.5 * positive(eng, "stroke_mm", kMm);
+  e.crank.rod_length_m = positive(eng, "rod_length_mm", kMm);
+  e.speed_rpm = positive(eng, "speed_rpm", 1.0);
+  const double cr = optional_value(eng, "compression_ratio", 9.0);
+  eng.reject_unknown();
+  TableReader gas = root.table("gas", false);
+  e.gas.gamma = optional_value(gas, "gamma", e.gas.gamma);
+  e.gas.discharge_coefficient = optional_value(gas, "discharge_coefficient", e.gas.discharge_coefficient);
+  e.gas.gas_constant_J_per_kgK = optional_value(gas, "gas_constant_J_per_kgK", e.gas.gas_constant_J_per_kgK);
+  gas.reject_unknown();
+  TableReader cc = root.table("crankcase", false);
+  e.crankcase_pressure_Pa = optional_value(cc, "pressure_kPa", e.crankcase_pressure_Pa / 1e3, 1e3);
+  e.crankcase_temperature_K = optional_value(cc, "temperature_K", e.crankcase_temperature_K);
+  cc.reject_unknown();
+  TableReader tl = root.table("top_land", true);
+  e.top_land_volume_m3 = positive(tl, "volume_mm3", kMm3);
+  e.top_land_temperature_K = positive(tl, "temperature_K", 1.0);
+  e.top_land_flow_area_m2 = positive(tl, "flow_area_mm2", kMm2);
+  tl.reject_unknown();
+  TableReader oil = root.table("oil", false);
+  e.oil_viscosity_Pa_s = optional_value(oil, "viscosity_mPa_s", e.oil_viscosity_Pa_s * 1e3, 1e-3);
+  oil.reject_unknown();
+  TableReader cyc = root.table("cycle", false);
+  e.cycle.convergence_tolerance = optional_value(cyc, "convergence_tolerance", e.cycle.convergence_tolerance);
+  e.cycle.max_cycles = static_cast<int>(optional_value(cyc, "max_cycles", e.cycle.max_cycles));
+  e.cycle.output_step_deg = optional_value(cyc, "output_step_deg", e.cycle.output_step_deg);
+  e.cycle.relative_tolerance = optional_value(cyc, "relative_tolerance", e.cycle.relative_tolerance);
+  e.cycle.max_step_deg = optional_value(cyc, "max_step_deg", e.cycle.max_step_deg);
+  cyc.reject_unknown();
+  TableReader ch = root.table("chamber", true);
+  e.chamber_gas_temperature_K = optional_value(ch, "gas_temperature_K", e.top_land_temperature_K);
+  e.chamber = read_chamber(ch, file, e, cr);
+  ch.reject_unknown();
+
+  const toml::node* rings = doc.get("rings");
+  if (!rings || !rings->is_array_of_tables()) root.fail("rings", "missing: the ring pack as [[rings]] tables (1 to 3)");
+  root.mark_read("rings");
+  const toml::array& arr = *rings->as_array();
+  for (std::size_t k = 0; k < arr.size(); ++k) {
+    TableReader r(arr[k].as_table(), file, "rings[" + std::to_string(k) + "]");
+    e.rings.push_back(read_ring(r, file, o, k + 1 == arr.size()));
+  }
+  root.reject_unknown();
+  try {
+    ringgas::validate(e);
+  } catch (const std::invalid_argument& ex) {
+    throw CaseFileError(file + ": " + ex.what());
+  }
+  return e;
+}
+
+std::vector<std::string> ring_case_files(const std::string& file) {
+  const toml::table doc = parse_toml_file(file);
+  std::vector<std::string> out;
+  if (const toml::array* a = doc["rings"].as_array())
+    for (const toml::node& n : *a)
+      if (const toml::table* t = n.as_table())
+        if (auto c = (*t)["case"].value<std::string>()) out.push_back(relative_to(file, *c));
+  return out;
+}
+
+}  // namespace ringtwist::app

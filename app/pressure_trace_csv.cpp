@@ -1,0 +1,64 @@
+#include "app/pressure_trace_csv.hpp"
+
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace ringtwist::app {
+
+namespace {
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+}  // namespace
+
+ringgas::PressureTrace read_pressure_trace_csv(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file + ": cannot open the pressure trace (chamber.trace_file)");
+  static const std::map<std::string, double> units = {{"Pa", 1.0},     {"kPa", 1e3},      {"MPa", 1e6},
+                                                      {"bar", 1e5},    {"psi", 6894.757}, {"atm", 101325.0}};
+  std::string line;
+  int n = 0;
+  double scale = 0.0;
+  std::vector<double> angle, pressure;
+  while (std::getline(in, line)) {
+    ++n;
+    const std::string l = trim(line.substr(0, line.find('#')));
+    if (l.empty()) continue;
+    const auto comma = l.find(',');
+    if (comma == std::string::npos)
+      throw std::runtime_error(file + ":" + std::to_string(n) + ": expected two comma-separated columns");
+    const std::string a = trim(l.substr(0, comma)), b = trim(l.substr(comma + 1));
+    if (scale == 0.0) {
+      if (a != "crank_angle_deg" || b.rfind("pressure_", 0) != 0)
+        throw std::runtime_error(file + ":" + std::to_string(n) +
+                                 ": the header must be `crank_angle_deg,pressure_<unit>` (unit: Pa, kPa, MPa, bar, psi, atm)");
+      const auto u = units.find(b.substr(9));
+      if (u == units.end())
+        throw std::runtime_error(file + ":" + std::to_string(n) + ": unknown pressure unit `" + b.substr(9) +
+                                 "` (allowed: Pa, kPa, MPa, bar, psi, atm)");
+      scale = u->second;
+      continue;
+    }
+    try {
+      std::size_t ia = 0, ib = 0;
+      const double va = std::stod(a, &ia), vb = std::stod(b, &ib);
+      if (ia != a.size() || ib != b.size()) throw std::invalid_argument("trailing characters");
+      angle.push_back(va);
+      pressure.push_back(vb * scale);
+    } catch (const std::exception&) {
+      throw std::runtime_error(file + ":" + std::to_string(n) + ": not two numbers: `" + l + "`");
+    }
+  }
+  if (scale == 0.0) throw std::runtime_error(file + ": empty pressure trace (no header)");
+  try {
+    return ringgas::PressureTrace(angle, pressure, file);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(e.what());
+  }
+}
+
+}  // namespace ringtwist::app
