@@ -52,7 +52,13 @@ std::string read(const fs::path& p) {
 // The shipped top-ring case with one line replaced (or appended if `from` is empty).
 fs::path edited_case(const fs::path& dir, const std::string& from, const std::string& to) {
   std::string text = read(fs::path(kCasesDir) / "top_ring_barrel.toml");
-  if (from.empty()) {
+  if (from.rfind("LINE:", 0) == 0) {  // replace the whole line that starts with the given text
+    const std::string start = from.substr(5);
+    const std::size_t at = text.find("\n" + start);
+    EXPECT_NE(at, std::string::npos) << start;
+    const std::size_t end = text.find('\n', at + 1);
+    text.replace(at + 1, end - at - 1, to);
+  } else if (from.empty()) {
     text += "\n" + to + "\n";
   } else {
     const std::size_t at = text.find(from);
@@ -68,8 +74,7 @@ TEST(RingCli, AreasWritesJsonAndCsvForTheShippedCase) {
   const fs::path out = fresh_dir("areas");
   const fs::path dir = fresh_dir("areas_case");
   // A coarse grid keeps the test quick; the shipped grid is exercised by scripts/main.sh.
-  const fs::path c = edited_case(dir, "axial_force_N = { min = -160.0, max = 160.0, points = 41 }",
-                                 "axial_force_N = [-160.0, 0.0, 160.0]");
+  const fs::path c = edited_case(dir, "LINE:axial_force_N =", "axial_force_N = [-160.0, 0.0, 160.0]");
   const CommandResult r = run("areas " + c.string() + " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(read(out / "areas.json"));
@@ -79,7 +84,8 @@ TEST(RingCli, AreasWritesJsonAndCsvForTheShippedCase) {
   ASSERT_EQ(j["area_above_m2"][0].size(), 41u);
   const double full = j["side_clearance_m"].get<double>() * j["throat_circumference_m"].get<double>();
   EXPECT_NEAR(j["side_clearance_m"].get<double>(), 0.03e-3, 1e-12);
-  // Pushed down at M = 0 (index 20): open above, closed below; pushed up: the reverse.
+  // Pushed down at M = 0 (index 20 of the shipped moment grid): open above, closed below;
+  // pushed up: the reverse.
   EXPECT_NEAR(j["area_above_m2"][0][20].get<double>(), full, 1e-3 * full);
   EXPECT_NEAR(j["area_below_m2"][2][20].get<double>(), full, 1e-3 * full);
   const std::string csv = read(out / "areas.csv");
@@ -134,8 +140,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ring_higher_than_groove", "height_mm = 1.53", "height_mm = 1.45", "groove.height_mm"},
         BadInput{"negative_modulus", "youngs_modulus_GPa = 160", "youngs_modulus_GPa = -160",
                  "material.youngs_modulus_GPa"},
-        BadInput{"grid_of_one_point", "axial_force_N = { min = -160.0, max = 160.0, points = 41 }",
-                 "axial_force_N = { min = -160.0, max = 160.0, points = 1 }", "areas.axial_force_N.points"},
+        BadInput{"grid_of_one_point", "LINE:axial_force_N =", "axial_force_N = { min = -160.0, max = 160.0, points = 1 }",
+                 "areas.axial_force_N.points"},
+        BadInput{"grid_not_increasing", "LINE:axial_force_N =", "axial_force_N = [0.0, 10.0, 5.0]",
+                 "areas.axial_force_N"},
         BadInput{"unknown_field", "radial_width_mm = 3.7", "radial_width_mm = 3.7\nradial_widht_mm = 3.7",
                  "ring.radial_widht_mm"},
         BadInput{"self_intersecting_polygon",
