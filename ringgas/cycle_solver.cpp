@@ -244,13 +244,16 @@ class PackModel : public OdeSystem {
         x = lower ? 0.0 : pr.clearance_m;
         const double rebound = -e * v;  // Eq. 16
         const bool pushed_in = lower ? F <= Q : -F <= Q;
+        ImpactEvent ev{static_cast<int>(k), omega_ * t * 180.0 / kPi, lower, v, rebound, false};
         if (std::abs(rebound) < kStickVelocity_m_s && pushed_in) {
           seat_[k] = lower ? Seat::Lower : Seat::Upper;
           v = 0.0;
+          ev.velocity_after_m_s = 0.0;
+          ev.seated = true;
         } else {
           v = rebound;
         }
-        ++impacts_;
+        impacts_.push_back(ev);
         changed = true;
       } else if ((seat_[k] == Seat::Lower && F > Q) || (seat_[k] == Seat::Upper && -F > Q)) {
         seat_[k] = Seat::Floating;
@@ -261,7 +264,7 @@ class PackModel : public OdeSystem {
     return changed;
   }
 
-  long impacts() const { return impacts_; }
+  std::vector<ImpactEvent>& impacts() { return impacts_; }
   std::vector<Seat> seats() const { return seat_; }
 
  private:
@@ -301,7 +304,7 @@ class PackModel : public OdeSystem {
   std::vector<PackRing> rings_;
   std::vector<Seat> seat_;
   std::vector<double> boundary_p_, p_, T_, area_, flow_, last_force_;
-  long impacts_ = 0;
+  std::vector<ImpactEvent> impacts_;
 };
 
 // Change over a cycle in units of its tolerance (<= 1: converged): volume pressures relative
@@ -344,6 +347,8 @@ CycleResult run_cycles(const EngineCase& e) {
   for (int cycle = 1; cycle <= e.cycle.max_cycles; ++cycle) {
     net.reset_cumulative(y.data());
     ode.reset(0.0, y);
+    ode.set_stop_time(cycle_time);
+    model.impacts().clear();
     const std::vector<double> start = y;
     std::vector<CycleRow> rows;
     std::fill(clamped.begin(), clamped.end(), 0);
@@ -364,7 +369,7 @@ CycleResult run_cycles(const EngineCase& e) {
     record(0.0, y);
     for (int i = 1; i <= outputs; ++i) {
       const double t = i == outputs ? cycle_time : i * dt_out;
-      y = ode.advance_to(t, i == outputs);
+      y = ode.advance_to(t);
       if (i < outputs) record(t, y);
     }
     // Mass balance of the cycle.
@@ -384,6 +389,7 @@ CycleResult run_cycles(const EngineCase& e) {
     res.backflow_kg_per_cycle = net.backward_mass(y.data(), model.chamber_path());
     res.rows = std::move(rows);
     res.clamped_outputs = clamped;
+    res.impacts = model.impacts();
     res.cycles = cycle;
     const double change = cycle_change(model, start, y, p_ref, e.cycle.convergence_tolerance);
     res.cycle_change.push_back(change);

@@ -47,6 +47,16 @@ struct CycleRow {
   std::vector<double> path_mass_flow_kg_s;  ///< positive from the path's first node to its second
 };
 
+/// An impact of a no-twist ring on a flank (Eq. 16).
+struct ImpactEvent {
+  int ring = 0;
+  double crank_angle_deg = 0.0;
+  bool lower_flank = true;
+  double velocity_before_m_s = 0.0;  ///< relative to the groove, up positive
+  double velocity_after_m_s = 0.0;   ///< -e x before, or 0 when the ring stays seated
+  bool seated = false;
+};
+
 struct PathTotal {
   std::string name, from, to;
   double forward_kg = 0.0, backward_kg = 0.0;
@@ -64,6 +74,7 @@ struct CycleResult {
   double blowby_L_per_min = 0.0;       ///< at 0 degC and 1 atm (normal litres)
   double mass_residual_rel = 0.0;      ///< |change of stored mass - net boundary inflow| / throughput
   std::vector<long> clamped_outputs;   ///< per ring: output steps with (F, M) off the grid
+  std::vector<ImpactEvent> impacts;    ///< flank impacts of no-twist rings in the last cycle
   OdeStats ode;
 };
 

@@ -184,11 +184,16 @@ void OdeIntegrator::reset(double t, const std::vector<double>& y) {
   ++m.extra.restarts;
   t_ = t;
   y_ = y;
+  if (t_stop_ > t) check(CVodeSetStopTime(m.cvode, t_stop_), "CVodeSetStopTime");  // ReInit clears it
 }
 
-const std::vector<double>& OdeIntegrator::advance_to(double t_out, bool stop_exactly) {
+void OdeIntegrator::set_stop_time(double t_stop) {
+  t_stop_ = t_stop;
+  check(CVodeSetStopTime(impl_->cvode, t_stop), "CVodeSetStopTime");
+}
+
+const std::vector<double>& OdeIntegrator::advance_to(double t_out) {
   Impl& m = *impl_;
-  if (stop_exactly) check(CVodeSetStopTime(m.cvode, t_out), "CVodeSetStopTime");
   std::vector<int> fired(static_cast<std::size_t>(std::max(1, m.system->root_count())));
   int guard = 0;
   while (t_ < t_out) {
@@ -203,7 +208,6 @@ const std::vector<double>& OdeIntegrator::advance_to(double t_out, bool stop_exa
       check(CVodeGetRootInfo(m.cvode, fired.data()), "CVodeGetRootInfo");
       ++m.extra.events;
       if (m.system->on_roots(t_, y_, fired)) reset(t_, y_);
-      if (stop_exactly) check(CVodeSetStopTime(m.cvode, t_out), "CVodeSetStopTime");
       if (++guard > 100000) throw OdeError("more than 100000 events in one output interval (chattering)");
     }
   }

@@ -53,10 +53,11 @@ class OdeIntegrator {
   OdeIntegrator(const OdeIntegrator&) = delete;
   OdeIntegrator& operator=(const OdeIntegrator&) = delete;
 
-  /// Integrates to t_out (handling every event on the way); returns y(t_out). With
-  /// `stop_exactly` the last step ends at t_out (needed before the state is edited or the
-  /// integration restarted); otherwise y(t_out) is interpolated and stepping goes on freely.
-  const std::vector<double>& advance_to(double t_out, bool stop_exactly = true);
+  /// Integrates to t_out (handling every event on the way); returns y(t_out), interpolated
+  /// inside a step unless t_out is the stop time.
+  const std::vector<double>& advance_to(double t_out);
+  /// Steps never pass this time (the end of a cycle, where the state is then edited).
+  void set_stop_time(double t_stop);
   /// Replaces the state at the current time (e.g. at the start of a new cycle).
   void reset(double t, const std::vector<double>& y);
   [[nodiscard]] double time() const { return t_; }
@@ -68,6 +69,7 @@ class OdeIntegrator {
  private:
   std::unique_ptr<Impl> impl_;
   double t_ = 0.0;
+  double t_stop_ = -1.0;
   std::vector<double> y_;
 };
 

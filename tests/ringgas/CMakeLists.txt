@@ -1,0 +1,5 @@
+ringtwist_test(ringgas_kinematics_orifice_test kinematics_orifice_test.cpp LIBS ringtwist::ringgas)
+ringtwist_test(ringgas_gas_network_test gas_network_test.cpp LIBS ringtwist::ringgas)
+ringtwist_test(ringgas_ring_loads_test ring_loads_test.cpp LIBS ringtwist::ringgas)
+ringtwist_test(ringgas_ring_motion_test ring_motion_test.cpp LIBS ringtwist::ringgas)
+ringtwist_test(ringgas_engine_case_test engine_case_test.cpp LIBS ringtwist::app)
