@@ -42,12 +42,14 @@ ringgas::PressureTrace read_chamber(TableReader& ch, const std::string& file, co
     const auto trace_file = ch.optional_string("trace_file");
     if (!trace_file) ch.fail("trace_file", "missing: source = \"trace\" needs a CSV file");
     const std::string trace = relative_to(file, *trace_file);
-    if (ch.has("generated")) ch.fail("generated", "not used with source = \"trace\"");
+    ringgas::PressureTrace t;
     try {
-      return read_pressure_trace_csv(trace);
+      t = read_pressure_trace_csv(trace);
     } catch (const std::exception& ex) {
       ch.fail("trace_file", ex.what());
     }
+    if (ch.has("generated")) ch.fail("generated", "not used with source = \"trace\"");
+    return t;
   }
   TableReader g = ch.table("generated", true);
   ringgas::FiringTraceParameters p;

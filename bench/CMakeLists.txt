@@ -6,3 +6,7 @@ target_link_libraries(fea_bench PRIVATE ringtwist::fea benchmark::benchmark ring
 add_executable(mesh_bench mesh_bench.cpp)
 target_link_libraries(mesh_bench PRIVATE ringtwist::app benchmark::benchmark ringtwist::options)
 target_compile_definitions(mesh_bench PRIVATE RINGTWIST_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+
+add_executable(ringgas_bench ringgas_bench.cpp)
+target_link_libraries(ringgas_bench PRIVATE ringtwist::app benchmark::benchmark ringtwist::options)
+target_compile_definitions(ringgas_bench PRIVATE RINGTWIST_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

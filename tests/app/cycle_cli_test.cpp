@@ -1,0 +1,139 @@
+// End-to-end runs of `ringtwist cycle`: outputs of a run, and the bad-input contract (clear
+// error naming file and field, exit != 0, nothing written).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "test_paths.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ringtwist::test::kCasesDir;
+
+struct CommandResult {
+  int status = -1;
+  std::string output;
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CommandResult run(const std::string& args) {
+  const fs::path log = fs::temp_directory_path() / ("ringtwist_cycle_log" + std::to_string(::getpid()));
+  const std::string cmd = std::string(ringtwist::test::kRingtwistExe) + " " + args + " >" + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  CommandResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(log)};
+  fs::remove(log);
+  return r;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("ringtwist_cycle_" + name + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+void replace_all(std::string& s, const std::string& from, const std::string& to) {
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+}
+
+// The shipped engine case in `dir`, ring cases by absolute path, every ring in no-twist mode
+// (no area matrices to compute), with optional extra edits.
+fs::path engine_case(const fs::path& dir, const std::string& from = "", const std::string& to = "") {
+  std::string text = read(fs::path(kCasesDir) / "engine_5p4_v8_2000rpm.toml");
+  replace_all(text, "case = \"", "case = \"" + std::string(kCasesDir) + "/");
+  replace_all(text, "mode = \"twist\"", "mode = \"no_twist\"");
+  if (!from.empty()) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
+  const fs::path p = dir / "engine.toml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+TEST(CycleCli, WritesCycleCsvSummaryAndPositions) {
+  const fs::path dir = fresh_dir("ok");
+  const CommandResult r = run("cycle " + engine_case(dir).string() + " --out " + (dir / "out").string() +
+                              " --positions 58,97,346,493");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(read(dir / "out" / "summary.json"));
+  for (const char* k : {"cycles", "converged", "blowby_kg_per_cycle", "blowby_L_per_min", "backflow_kg_per_cycle",
+                        "paths", "mass_residual_rel"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_TRUE(s["converged"].get<bool>());
+  EXPECT_LE(s["mass_residual_rel"].get<double>(), 1e-9);
+  // Blow-by in normal litres per minute from kg per cycle: rho_n = 101325 / (287 x 273.15).
+  const double rho_n = 101325.0 / (287.0 * 273.15);
+  EXPECT_NEAR(s["blowby_L_per_min"].get<double>(), s["blowby_kg_per_cycle"].get<double>() / rho_n * 1000 * 1000,
+              1e-9 * s["blowby_L_per_min"].get<double>());
+  const std::string csv = read(dir / "out" / "cycle.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1440);  // header + 720 deg / 0.5 deg
+  EXPECT_NE(csv.find("p_land_below_top_ring_Pa"), std::string::npos);
+  const nlohmann::json p = nlohmann::json::parse(read(dir / "out" / "positions.json"));
+  ASSERT_EQ(p["rings"].size(), 3u);
+  EXPECT_EQ(p["rings"][0]["positions"].size(), 4u);
+  EXPECT_EQ(p["rings"][1]["positions"][2]["crank_angle_deg"].get<double>(), 346.0);
+  EXPECT_EQ(p["rings"][0]["positions"][0]["sections"].size(), 181u);
+  fs::remove_all(dir);
+}
+
+struct BadInput {
+  const char* what;
+  const char* from;
+  const char* to;
+  const char* expect;  // text the error must contain
+};
+
+class CycleCliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CycleCliBadInput, IsAClearErrorAndWritesNothing) {
+  const BadInput& b = GetParam();
+  const fs::path dir = fresh_dir(b.what);
+  std::ofstream(dir / "short.csv") << "crank_angle_deg,pressure_kPa\n0,100\n90,150\n180,120\n360,3000\n";
+  // Valid area matrices, but of another ring (the second ring's height and groove).
+  std::ofstream(dir / "foreign.json")
+      << R"({"axial_force_N":[-1,1],"twisting_moment_Nm":[-1,1],"area_above_m2":[[0,0],[0,0]],)"
+      << R"("area_below_m2":[[0,0],[0,0]],"side_clearance_m":3e-5,"throat_circumference_m":0.26,)"
+      << R"("ring":{"radial_width_m":0.0037,"height_m":0.00151,"groove_height_m":0.00154,)"
+      << R"("bore_diameter_m":0.0902,"end_gap_m":0.000205,"tangential_force_N":9}})";
+  const fs::path c = engine_case(dir, b.from, b.to);
+  const CommandResult r = run("cycle " + c.string() + " --out " + (dir / "out").string());
+  EXPECT_NE(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find(b.expect), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("engine.toml"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out")) << "output written for bad input";
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, CycleCliBadInput,
+    ::testing::Values(
+        BadInput{"missing_trace", "source = \"generated\"", "source = \"trace\"\ntrace_file = \"nope.csv\"",
+                 "nope.csv"},
+        BadInput{"short_trace", "source = \"generated\"", "source = \"trace\"\ntrace_file = \"short.csv\"",
+                 "does not cover the 720 deg cycle"},
+        BadInput{"negative_volume", "groove_volume_mm3 = 120        # behind the ring",
+                 "groove_volume_mm3 = -120", "rings[0].groove_volume_mm3"},
+        BadInput{"zero_mass", "mass_g = 4.0", "mass_g = 0", "rings[2].mass_g"},
+        BadInput{"foreign_matrices", "mode = \"no_twist\"\nend_gap_area_mm2 = 0.09",
+                 "mode = \"twist\"\nareas_file = \"foreign.json\"\nend_gap_area_mm2 = 0.09",
+                 "different ring"},
+        BadInput{"unknown_field", "speed_rpm = 2000", "speed_rpm = 2000\nsped_rpm = 2000", "engine.sped_rpm"}),
+    [](const ::testing::TestParamInfo<BadInput>& i) { return std::string(i.param.what); });
+
+}  // namespace
