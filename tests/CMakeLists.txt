@@ -20,3 +20,14 @@ add_subdirectory(mesh)
 add_subdirectory(ringgas)
 add_subdirectory(verify)
 add_subdirectory(app)
+
+# Every shipped case is a runnable, tested document: run each one headless.
+foreach(ring_case top_ring_barrel second_ring_taper_bevel)
+  add_test(NAME case_${ring_case}
+           COMMAND ringtwist areas ${PROJECT_SOURCE_DIR}/cases/${ring_case}.toml --out ${CMAKE_BINARY_DIR}/case_runs/${ring_case})
+endforeach()
+add_test(NAME case_oil_ring_three_piece
+         COMMAND ringtwist position ${PROJECT_SOURCE_DIR}/cases/oil_ring_three_piece.toml --force -20 --moment 0)
+add_test(NAME case_engine_5p4_v8_2000rpm
+         COMMAND ringtwist cycle ${PROJECT_SOURCE_DIR}/cases/engine_5p4_v8_2000rpm.toml --out ${CMAKE_BINARY_DIR}/case_runs/engine
+                 --positions 58,97,346,493)
