@@ -12,6 +12,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Executables export their symbols: viz's glXGetProcAddressARB / glewInit hooks must be seen by
+# VTK's GLEW (viz/offscreen_gl.hpp).
+set(CMAKE_ENABLE_EXPORTS ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
@@ -44,6 +47,7 @@ endif()
 add_subdirectory(fea)
 add_subdirectory(mesh)
 add_subdirectory(ringgas)
+add_subdirectory(viz)
 add_subdirectory(verify)
 add_subdirectory(app)
 

@@ -1,6 +1,8 @@
 #include "app/cycle_command.hpp"
 
 #include <chrono>
+#include <functional>
+#include <memory>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +14,9 @@
 #include "app/ring_position_io.hpp"
 #include "mesh/ring_model.hpp"
 #include "ringgas/cycle_solver.hpp"
+#include "viz/cycle_plots.hpp"
+#include "viz/groove_snapshot.hpp"
+#include "viz/vtk_export.hpp"
 
 namespace ringtwist::app {
 
@@ -124,6 +129,10 @@ void add_cycle_command(CLI::App& app, CycleOptionsCli& o, int& exit_code) {
   cmd->add_option("--positions", o.positions_deg, "Crank angles [deg] for the FE ring-position post-pass")
       ->delimiter(',');
   cmd->add_option("--threads", o.threads, "Threads for area matrices computed on the fly (0: all cores)");
+  cmd->add_flag("--png", o.png, "Also draw pressures.png, positions.png, flows.png (and, with --positions, the rings "
+                                "in their grooves at each angle: groove_<deg>deg.png)");
+  cmd->add_flag("--vtk", o.vtk, "With --positions: the FE rings as ring<k>_<deg>deg.vtu and ring<k>.pvd series");
+  add_size_option(cmd, o.size);
   cmd->callback([&o, &exit_code] { exit_code = run_cycle(o); });
 }
 
@@ -136,26 +145,74 @@ int run_cycle(const CycleOptionsCli& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const ringgas::CycleResult r = ringgas::run_cycles(e);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (o.vtk && o.positions_deg.empty()) throw std::runtime_error("--vtk needs --positions (the crank angles to export)");
+  const std::filesystem::path dir(o.out_dir);
   std::string positions;
+  // FE post-pass: every ring at every requested crank angle; pictures and VTK files are made
+  // in memory or in temporary files first, so that a failure leaves no partial result.
+  std::vector<std::pair<std::string, viz::Image>> pictures;
+  std::vector<std::function<void()>> vtk_writes;
   if (!o.positions_deg.empty()) {
     nlohmann::json pj;
     pj["crank_angle_deg"] = o.positions_deg;
     pj["rings"] = nlohmann::json::array();
-    for (std::size_t k = 0; k < e.rings.size(); ++k) {
-      mesh::RingModel model(e.rings[k].ring);
-      nlohmann::json list = nlohmann::json::array();
-      for (double a : o.positions_deg) {
+    std::vector<std::unique_ptr<mesh::RingModel>> models;
+    for (const ringgas::RingInPack& ring : e.rings) models.push_back(std::make_unique<mesh::RingModel>(ring.ring));
+    std::vector<nlohmann::json> lists(e.rings.size(), nlohmann::json::array());
+    std::vector<std::vector<viz::SeriesEntry>> series(e.rings.size());
+    for (double a : o.positions_deg) {
+      std::vector<viz::SnapshotRing> snaps;
+      char tag[32];
+      std::snprintf(tag, sizeof tag, "%05.1fdeg", a);
+      for (std::size_t k = 0; k < e.rings.size(); ++k) {
         const auto [F, M] = loads_at(r, k, a);
-        nlohmann::json p = position_json(model.solve(F, M));
+        const mesh::RingPosition pos = models[k]->solve(F, M);
+        nlohmann::json p = position_json(pos);
         p["crank_angle_deg"] = a;
-        list.push_back(p);
+        lists[k].push_back(p);
+        snaps.push_back(viz::snapshot_ring(*models[k], pos, e.rings[k].name));
+        if (o.vtk) {
+          const std::string file = "ring" + std::to_string(k) + "_" + tag + ".vtu";
+          viz::write_ring_vtu(*models[k], pos, (dir / ("." + file + ".pending")).string());
+          vtk_writes.push_back([dir, file] {
+            std::filesystem::rename(dir / ("." + file + ".pending"), dir / file);
+          });
+          series[k].push_back({a, file});
+        }
       }
-      pj["rings"].push_back({{"name", e.rings[k].name}, {"positions", list}});
+      if (o.png) {
+        viz::SnapshotOptions so;
+        so.width = o.size.width;
+        so.height = o.size.height;
+        char title[64];
+        std::snprintf(title, sizeof title, "crank angle %.1f deg", a);
+        so.title = title;
+        pictures.emplace_back(std::string("groove_") + tag + ".png", viz::render_groove_snapshot(snaps, so));
+      }
     }
+    for (std::size_t k = 0; k < e.rings.size(); ++k) pj["rings"].push_back({{"name", e.rings[k].name}, {"positions", lists[k]}});
     positions = pj.dump(1) + "\n";
+    if (o.vtk)
+      for (std::size_t k = 0; k < e.rings.size(); ++k) {
+        const std::vector<viz::SeriesEntry> entries = series[k];
+        const std::string pvd = "ring" + std::to_string(k) + ".pvd";
+        vtk_writes.push_back([dir, pvd, entries] { viz::write_pvd(entries, (dir / pvd).string()); });
+      }
   }
-  const std::filesystem::path dir(o.out_dir);
+  if (o.png) {
+    viz::CyclePlotOptions po;
+    po.width = o.size.width;
+    po.height = o.size.height;
+    po.title = e.name;
+    std::vector<std::string> names;
+    for (const ringgas::RingInPack& ring : e.rings) names.push_back(ring.name);
+    pictures.emplace_back("pressures.png", viz::render_pressure_plot(r, po));
+    pictures.emplace_back("positions.png", viz::render_position_plot(r, names, po));
+    pictures.emplace_back("flows.png", viz::render_flow_plot(r, po));
+  }
   write_file_atomically(dir / "cycle.csv", cycle_csv(e, r));
+  for (const auto& [name, image] : pictures) viz::write_png(image, (dir / name).string());
+  for (const auto& w : vtk_writes) w();
   if (!positions.empty()) write_file_atomically(dir / "positions.json", positions);
   write_file_atomically(dir / "summary.json", summary_json(e, r, seconds).dump(1) + "\n");
   std::printf("%s: %d cycles (%s), %.2f s\n", e.name.c_str(), r.cycles, r.converged ? "converged" : "NOT converged",

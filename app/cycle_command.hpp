@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "app/picture_options.hpp"
+
 namespace ringtwist::app {
 
 struct CycleOptionsCli {
@@ -14,6 +16,9 @@ struct CycleOptionsCli {
   std::string out_dir = "out";
   std::vector<double> positions_deg;
   int threads = 0;
+  bool png = false;  ///< pressures.png, positions.png, flows.png (+ groove_<deg>deg.png with --positions)
+  bool vtk = false;  ///< with --positions: ring<k>_<deg>deg.vtu and a ring<k>.pvd series
+  PictureSize size;
 };
 
 void add_cycle_command(CLI::App& app, CycleOptionsCli& o, int& exit_code);

@@ -12,6 +12,10 @@
 #include "app/ring_case_file.hpp"
 #include "mesh/area_matrix.hpp"
 #include "mesh/ring_model.hpp"
+#include "viz/area_surface.hpp"
+#include "viz/groove_snapshot.hpp"
+#include "viz/ring_view_3d.hpp"
+#include "viz/vtk_export.hpp"
 
 namespace ringtwist::app {
 
@@ -26,6 +30,9 @@ void add_ring_commands(CLI::App& app, AreasOptions& a, PositionOptions& p, int& 
   areas->add_option("case", a.case_file, "Ring case file (TOML)")->required()->check(CLI::ExistingFile);
   areas->add_option("--out", a.out_dir, "Output directory")->capture_default_str();
   areas->add_option("--threads", a.threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 256));
+  areas->add_flag("--png", a.png, "Also draw the matrices as surfaces: DIR/areas_above.png, DIR/areas_below.png");
+  areas->add_flag("--vtk", a.vtk, "Also write the matrices as a VTK structured grid: DIR/areas.vts");
+  add_size_option(areas, a.size);
   areas->callback([&a, &exit_code] { exit_code = run_areas(a); });
 
   CLI::App* pos = app.add_subcommand(
@@ -35,6 +42,11 @@ void add_ring_commands(CLI::App& app, AreasOptions& a, PositionOptions& p, int& 
   pos->add_option("--force", p.force_N, "Total axial force on the ring [N]")->required();
   pos->add_option("--moment", p.moment_Nm, "Total twisting moment on the ring [N m]")->required();
   pos->add_option("--json", p.json_path, "Also write the position as JSON to this file");
+  pos->add_option("--png", p.png_dir, "Draw the ring in its groove (DIR/groove.png) and the whole ring coloured by "
+                                      "twist (DIR/ring_3d.png)");
+  pos->add_option("--vtk", p.vtk_path, "Write the FE ring (nodes, beams, section outlines; displacement, twist, "
+                                       "contact) as a .vtu file");
+  add_size_option(pos, p.size);
   pos->callback([&p, &exit_code] { exit_code = run_position(p); });
 }
 
@@ -49,6 +61,16 @@ int run_areas(const AreasOptions& o) {
   const std::string json = area_matrices_json(a, c), csv = area_matrices_csv(a);
   write_file_atomically(dir / "areas.json", json);
   write_file_atomically(dir / "areas.csv", csv);
+  if (o.png) {
+    viz::AreaSurfaceOptions so;
+    so.width = o.size.width;
+    so.height = o.size.height;
+    so.title = c.name + ": gas-flow area above the ring";
+    viz::write_png(viz::render_area_surface(a, viz::Flank::Above, so), (dir / "areas_above.png").string());
+    so.title = c.name + ": gas-flow area below the ring";
+    viz::write_png(viz::render_area_surface(a, viz::Flank::Below, so), (dir / "areas_below.png").string());
+  }
+  if (o.vtk) viz::write_area_matrices_vts(a, (dir / "areas.vts").string());
   std::printf("%s: %zu x %zu load cases in %.2f s (%ld contact iterations)\n", c.name.c_str(),
               a.axial_force_N.size(), a.twisting_moment_Nm.size(), seconds, a.contact_iterations);
   std::printf("side clearance %.4g mm, throat circumference %.6g mm, mean static twist %.4g mrad\n",
@@ -72,6 +94,19 @@ int run_position(const PositionOptions& o) {
                 s.centroid_dr_m, s.centroid_dz_m, s.gap_outer_top_m, s.gap_inner_top_m, s.gap_outer_bottom_m,
                 s.gap_inner_bottom_m);
   if (!o.json_path.empty()) write_file_atomically(o.json_path, position_json(p).dump(1) + "\n");
+  if (!o.png_dir.empty()) {
+    const viz::SnapshotRing ring = viz::snapshot_ring(model, p);
+    viz::SnapshotOptions so;
+    so.width = o.size.width;
+    so.height = o.size.height;
+    const std::filesystem::path d(o.png_dir);
+    viz::write_png(viz::render_groove_snapshot({ring}, so), (d / "groove.png").string());
+    viz::RingViewOptions ro;
+    ro.width = o.size.width;
+    ro.height = o.size.height;
+    viz::write_png(viz::render_ring_3d(ring, ro), (d / "ring_3d.png").string());
+  }
+  if (!o.vtk_path.empty()) viz::write_ring_vtu(model, p, o.vtk_path);
   return 0;
 }
 

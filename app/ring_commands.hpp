@@ -4,12 +4,17 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "app/picture_options.hpp"
+
 namespace ringtwist::app {
 
 struct AreasOptions {
   std::string case_file;
   std::string out_dir = "out";
   int threads = 0;
+  bool png = false;  ///< DIR/areas_above.png, DIR/areas_below.png
+  bool vtk = false;  ///< DIR/areas.vts
+  PictureSize size;
 };
 
 struct PositionOptions {
@@ -17,6 +22,9 @@ struct PositionOptions {
   double force_N = 0.0;
   double moment_Nm = 0.0;
   std::string json_path;
+  std::string png_dir;   ///< DIR/groove.png (snapshot) and DIR/ring_3d.png
+  std::string vtk_path;  ///< the ring as .vtu
+  PictureSize size;
 };
 
 void add_ring_commands(CLI::App& app, AreasOptions& areas, PositionOptions& position, int& exit_code);

@@ -1,0 +1,113 @@
+#include "viz/offscreen_renderer.hpp"
+
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkPointData.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace ringtwist::viz {
+
+std::size_t Image::distinct_colours() const {
+  std::set<unsigned int> c;
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) c.insert((rgb[i] << 16) | (rgb[i + 1] << 8) | rgb[i + 2]);
+  return c.size();
+}
+
+OffscreenRenderer::OffscreenRenderer(int width, int height)
+    : context_(width, height), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()) {
+  window_->SetSize(width, height);
+  window_->SetReadyForRendering(true);  // the context is ours and already current
+  window_->SetIsCurrent(true);
+  window_->SetOffScreenRendering(true);
+  window_->SetMultiSamples(0);
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  window_->Finalize();
+}
+
+vtkGenericOpenGLRenderWindow* OffscreenRenderer::window() { return window_; }
+
+vtkRenderer* OffscreenRenderer::add_viewport(double x0, double y0, double x1, double y1, double r, double g, double b) {
+  vtkNew<vtkRenderer> ren;
+  ren->SetViewport(x0, y0, x1, y1);
+  ren->SetBackground(r, g, b);
+  window_->AddRenderer(ren);
+  return ren;  // owned by the window
+}
+
+Image OffscreenRenderer::capture() {
+  context_.make_current();
+  window_->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window_);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* img = grab->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  Image out;
+  out.width = dims[0];
+  out.height = dims[1];
+  out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+  auto* data = static_cast<unsigned char*>(img->GetScalarPointer());
+  for (int y = 0; y < out.height; ++y)  // VTK's row 0 is the bottom
+    std::copy(data + 3 * static_cast<std::size_t>(y) * out.width, data + 3 * static_cast<std::size_t>(y + 1) * out.width,
+              out.rgb.begin() + 3 * static_cast<std::size_t>(out.height - 1 - y) * out.width);
+  return out;
+}
+
+void write_png(const Image& image, const std::string& path) {
+  vtkNew<vtkImageData> img;
+  img->SetDimensions(image.width, image.height, 1);
+  img->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* data = static_cast<unsigned char*>(img->GetScalarPointer());
+  for (int y = 0; y < image.height; ++y)
+    std::copy(image.rgb.begin() + 3 * static_cast<std::size_t>(image.height - 1 - y) * image.width,
+              image.rgb.begin() + 3 * static_cast<std::size_t>(image.height - y) * image.width,
+              data + 3 * static_cast<std::size_t>(y) * image.width);
+  const std::filesystem::path p(path);
+  const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path tmp = dir / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()));
+  vtkNew<vtkPNGWriter> w;
+  w->SetFileName(tmp.c_str());
+  w->SetInputData(img);
+  w->Write();
+  if (w->GetErrorCode() != 0 || !std::filesystem::exists(tmp)) throw std::runtime_error("cannot write " + path);
+  std::filesystem::rename(tmp, p);
+}
+
+Image read_png(const std::string& path) {
+  vtkNew<vtkPNGReader> r;
+  if (!r->CanReadFile(path.c_str())) throw std::runtime_error(path + ": not a PNG file");
+  r->SetFileName(path.c_str());
+  r->Update();
+  vtkImageData* img = r->GetOutput();
+  int dims[3];
+  img->GetDimensions(dims);
+  const int nc = img->GetNumberOfScalarComponents();
+  Image out;
+  out.width = dims[0];
+  out.height = dims[1];
+  out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+  auto* data = static_cast<unsigned char*>(img->GetScalarPointer());
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x)
+      for (int c = 0; c < 3; ++c)
+        out.rgb[3 * (static_cast<std::size_t>(out.height - 1 - y) * out.width + x) + c] =
+            data[nc * (static_cast<std::size_t>(y) * out.width + x) + (nc >= 3 ? c : 0)];
+  return out;
+}
+
+}  // namespace ringtwist::viz
