@@ -10,3 +10,7 @@ target_compile_definitions(mesh_bench PRIVATE RINGTWIST_CASES_DIR="${PROJECT_SOU
 add_executable(ringgas_bench ringgas_bench.cpp)
 target_link_libraries(ringgas_bench PRIVATE ringtwist::app benchmark::benchmark ringtwist::options)
 target_compile_definitions(ringgas_bench PRIVATE RINGTWIST_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+
+add_executable(viz_bench viz_bench.cpp)
+target_link_libraries(viz_bench PRIVATE ringtwist::app benchmark::benchmark ringtwist::options)
+target_compile_definitions(viz_bench PRIVATE RINGTWIST_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
+#include <cctype>
 #include <sstream>
 #include <string>
 
@@ -129,7 +129,9 @@ TEST_P(RingCliBadInput, IsAClearErrorAndWritesNothing) {
   const CommandResult r = run("areas " + c.string() + " --out " + out.string());
   EXPECT_NE(r.status, 0) << r.output;
   EXPECT_NE(r.output.find(b.field), std::string::npos) << r.output;
-  EXPECT_TRUE(std::regex_search(r.output, std::regex("case\\.toml:[0-9]+:"))) << r.output;
+  const std::size_t at = r.output.find("case.toml:");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(r.output[at + 10]))) << "no line number: " << r.output;
   EXPECT_FALSE(fs::exists(out)) << "output written for bad input";
   fs::remove_all(dir);
 }

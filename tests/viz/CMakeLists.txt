@@ -1,0 +1,1 @@
+ringtwist_test(viz_test viz_test.cpp LIBS ringtwist::viz)
