@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "fea/number_text.hpp"
 #include "mesh/ring_case.hpp"
 
 namespace ringtwist::mesh {
@@ -12,9 +13,7 @@ namespace ringtwist::mesh {
 namespace {
 // `value` is shown in the field's own unit (mm or deg), `scale` converts SI to it.
 [[noreturn]] void bad(const std::string& field, const std::string& range, double value, double scale = 1e3) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", value * scale);
-  throw CaseError("ring." + field, std::string("must be in ") + range + ", got " + buf);
+  throw CaseError("ring." + field, std::string("must be in ") + range + ", got " + number_text(value * scale));
 }
 constexpr double kToDeg = 180.0 / std::numbers::pi;
 

@@ -1,4 +1,5 @@
 #include "ringgas/engine_case.hpp"
+#include "fea/number_text.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,16 +7,11 @@
 namespace ringtwist::ringgas {
 
 namespace {
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
 void require(bool ok, const std::string& field, const std::string& message) {
   if (!ok) throw std::invalid_argument(field + ": " + message);
 }
 void positive(double v, const std::string& field, const std::string& unit) {
-  require(std::isfinite(v) && v > 0.0, field, "must be > 0 " + unit + ", got " + num(v));
+  require(std::isfinite(v) && v > 0.0, field, "must be > 0 " + unit + ", got " + number_text(v));
 }
 }  // namespace
 
@@ -23,10 +19,10 @@ void validate(const EngineCase& e) {
   positive(e.bore_m, "engine.bore_mm", "m");
   positive(e.crank.crank_radius_m, "engine.stroke_mm", "m");
   require(e.crank.rod_length_m > e.crank.crank_radius_m, "engine.rod_length_mm", "must exceed half the stroke");
-  require(e.speed_rpm >= 100 && e.speed_rpm <= 20000, "engine.speed_rpm", "must be in [100, 20000], got " + num(e.speed_rpm));
-  require(e.gas.gamma > 1.0 && e.gas.gamma < 1.7, "gas.gamma", "must be in (1, 1.7), got " + num(e.gas.gamma));
+  require(e.speed_rpm >= 100 && e.speed_rpm <= 20000, "engine.speed_rpm", "must be in [100, 20000], got " + number_text(e.speed_rpm));
+  require(e.gas.gamma > 1.0 && e.gas.gamma < 1.7, "gas.gamma", "must be in (1, 1.7), got " + number_text(e.gas.gamma));
   require(e.gas.discharge_coefficient > 0 && e.gas.discharge_coefficient <= 1, "gas.discharge_coefficient",
-          "must be in (0, 1], got " + num(e.gas.discharge_coefficient));
+          "must be in (0, 1], got " + number_text(e.gas.discharge_coefficient));
   positive(e.gas.gas_constant_J_per_kgK, "gas.gas_constant_J_per_kgK", "J/(kg K)");
   positive(e.crankcase_pressure_Pa, "crankcase.pressure_kPa", "Pa");
   positive(e.crankcase_temperature_K, "crankcase.temperature_K", "K");
@@ -55,8 +51,8 @@ void validate(const EngineCase& e) {
     require(r.mode == RingMode::NoTwist || r.areas.has_value(), f + "mode",
             "twist mode needs the ring's area matrices");
     require(std::abs(r.ring.bore_diameter_m - e.bore_m) < 1e-6 * e.bore_m, f + "case",
-            "the ring case's bore (" + num(r.ring.bore_diameter_m * 1e3) + " mm) differs from the engine's (" +
-                num(e.bore_m * 1e3) + " mm)");
+            "the ring case's bore (" + number_text(r.ring.bore_diameter_m * 1e3) + " mm) differs from the engine's (" +
+                number_text(e.bore_m * 1e3) + " mm)");
     mesh::validate(r.ring);
   }
   require(e.cycle.convergence_tolerance > 0 && e.cycle.convergence_tolerance < 0.1, "cycle.convergence_tolerance",

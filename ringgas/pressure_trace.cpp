@@ -1,4 +1,5 @@
 #include "ringgas/pressure_trace.hpp"
+#include "fea/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,13 +11,6 @@
 
 namespace ringtwist::ringgas {
 
-namespace {
-std::string num(double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-}  // namespace
 
 PressureTrace::PressureTrace(std::vector<double> angle, std::vector<double> pressure, const std::string& source) {
   if (angle.size() != pressure.size()) throw std::invalid_argument(source + ": angle and pressure counts differ");
@@ -26,8 +20,8 @@ PressureTrace::PressureTrace(std::vector<double> angle, std::vector<double> pres
     if (!std::isfinite(angle[i]) || !std::isfinite(pressure[i]))
       throw std::invalid_argument(source + ": non-finite value in sample " + std::to_string(i + 1));
     if (!(pressure[i] > 0.0))
-      throw std::invalid_argument(source + ": pressure must be > 0, got " + num(pressure[i]) + " Pa at " +
-                                  num(angle[i]) + " deg");
+      throw std::invalid_argument(source + ": pressure must be > 0, got " + number_text(pressure[i]) + " Pa at " +
+                                  number_text(angle[i]) + " deg");
     double a = std::fmod(angle[i], 720.0);
     if (a < 0) a += 720.0;
     s.emplace_back(a, pressure[i]);
@@ -36,7 +30,7 @@ PressureTrace::PressureTrace(std::vector<double> angle, std::vector<double> pres
   for (const auto& [a, p] : s) {
     if (!angle_.empty() && std::abs(a - angle_.back()) < 1e-9) {
       if (std::abs(p - pressure_.back()) > 1e-6 * p)
-        throw std::invalid_argument(source + ": two different pressures at " + num(a) + " deg (mod 720)");
+        throw std::invalid_argument(source + ": two different pressures at " + number_text(a) + " deg (mod 720)");
       continue;
     }
     angle_.push_back(a);
@@ -47,8 +41,8 @@ PressureTrace::PressureTrace(std::vector<double> angle, std::vector<double> pres
   for (std::size_t i = 1; i < angle_.size(); ++i)
     if (angle_[i] - angle_[i - 1] > worst) { worst = angle_[i] - angle_[i - 1]; at = angle_[i - 1]; }
   if (worst > kMaxGap_deg)
-    throw std::invalid_argument(source + ": the trace does not cover the 720 deg cycle: no samples for " + num(worst) +
-                                " deg after " + num(at) + " deg (at most " + num(kMaxGap_deg) + " deg allowed)");
+    throw std::invalid_argument(source + ": the trace does not cover the 720 deg cycle: no samples for " + number_text(worst) +
+                                " deg after " + number_text(at) + " deg (at most " + number_text(kMaxGap_deg) + " deg allowed)");
 }
 
 double PressureTrace::pressure_Pa(double a) const {

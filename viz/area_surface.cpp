@@ -13,7 +13,6 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
@@ -53,23 +52,11 @@ Image render_area_surface(const mesh::AreaMatrices& a, Flank which, const AreaSu
   pd->SetPoints(pts);
   pd->SetPolys(quads);
   pd->GetPointData()->SetScalars(val);
-  double range[2] = {amin, amax > amin ? amax : amin + 1e-12};
-  vtkNew<vtkLookupTable> lut;
-  lut->SetHueRange(0.667, 0.0);
-  lut->SetTableRange(range);
-  lut->Build();
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(pd);
-  mapper->SetLookupTable(lut);
-  mapper->SetScalarRange(range);
-  vtkNew<vtkActor> surf;
-  surf->SetMapper(mapper);
-  surf->GetProperty()->EdgeVisibilityOn();
-  surf->GetProperty()->SetEdgeColor(0.2, 0.2, 0.2);
-  surf->GetProperty()->SetLineWidth(0.5);
+  const double hi = amax > amin ? amax : amin + 1e-12;
   OffscreenRenderer win(o.width, o.height);
   vtkRenderer* ren = win.add_viewport(0, 0, 1, 1);
-  ren->AddActor(surf);
+  const std::string label = which == Flank::Above ? "area above [mm^2]" : "area below [mm^2]";
+  const std::array<double, 2> bar_range = add_coloured_surface(ren, pd, amin, hi, label, true);
   vtkNew<vtkCubeAxesActor> axes;
   axes->SetBounds(0, 1, 0, 1, 0, 0.6);
   axes->SetXAxisRange(f0, f1);
@@ -77,7 +64,7 @@ Image render_area_surface(const mesh::AreaMatrices& a, Flank which, const AreaSu
   axes->SetZAxisRange(amin, amin + span);
   axes->SetXTitle("axial force F [N]");
   axes->SetYTitle("twisting moment M [N m]");
-  axes->SetZTitle(which == Flank::Above ? "area above [mm^2]" : "area below [mm^2]");
+  axes->SetZTitle(label.c_str());
   axes->SetCamera(ren->GetActiveCamera());
   axes->SetFlyModeToOuterEdges();
   axes->SetScreenSize(o.height / 75.0);  // label font size [px]
@@ -91,16 +78,6 @@ Image render_area_surface(const mesh::AreaMatrices& a, Flank which, const AreaSu
   axes->GetYAxesLinesProperty()->SetColor(0, 0, 0);
   axes->GetZAxesLinesProperty()->SetColor(0, 0, 0);
   ren->AddActor(axes);
-  vtkNew<vtkScalarBarActor> bar;
-  bar->SetLookupTable(lut);
-  bar->SetTitle(which == Flank::Above ? "area above [mm^2]" : "area below [mm^2]");
-  bar->SetNumberOfLabels(5);
-  bar->GetTitleTextProperty()->SetColor(0, 0, 0);
-  bar->GetLabelTextProperty()->SetColor(0, 0, 0);
-  bar->SetPosition(0.88, 0.1);
-  bar->SetWidth(0.09);
-  bar->SetHeight(0.8);
-  ren->AddActor2D(bar);
   add_text(ren, o.title.empty() ? std::string(which == Flank::Above ? "gas-flow area above the ring" : "gas-flow area below the ring")
                                 : o.title,
            0.02, 0.95, std::max(14, o.height / 40), kText, true);
@@ -111,8 +88,8 @@ Image render_area_surface(const mesh::AreaMatrices& a, Flank which, const AreaSu
   ren->ResetCamera();
   cam->Zoom(0.85);
   if (info) {
-    info->colour_min_mm2 = lut->GetTableRange()[0];
-    info->colour_max_mm2 = lut->GetTableRange()[1];
+    info->colour_min_mm2 = bar_range[0];
+    info->colour_max_mm2 = bar_range[1];
     info->data_min_mm2 = amin;
     info->data_max_mm2 = amax;
   }

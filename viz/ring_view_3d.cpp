@@ -12,7 +12,6 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
@@ -69,29 +68,9 @@ Image render_ring_3d(const SnapshotRing& ring, const RingViewOptions& o, RingVie
   double range[2];
   twist->GetRange(range);
   if (range[1] - range[0] < 1e-9) { range[0] -= 1e-3; range[1] += 1e-3; }
-  vtkNew<vtkLookupTable> lut;
-  lut->SetHueRange(0.667, 0.0);  // blue (negative) to red (positive)
-  lut->SetTableRange(range);
-  lut->Build();
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(pd);
-  mapper->SetLookupTable(lut);
-  mapper->SetScalarRange(range);
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
   OffscreenRenderer win(o.width, o.height);
   vtkRenderer* ren = win.add_viewport(0, 0, 1, 1);
-  ren->AddActor(actor);
-  vtkNew<vtkScalarBarActor> bar;
-  bar->SetLookupTable(lut);
-  bar->SetTitle("twist [mrad]");
-  bar->SetNumberOfLabels(5);
-  bar->GetTitleTextProperty()->SetColor(0, 0, 0);
-  bar->GetLabelTextProperty()->SetColor(0, 0, 0);
-  bar->SetPosition(0.86, 0.1);
-  bar->SetWidth(0.1);
-  bar->SetHeight(0.8);
-  ren->AddActor2D(bar);
+  const std::array<double, 2> bar_range = add_coloured_surface(ren, pd, range[0], range[1], "twist [mrad]", false);
   add_text(ren, (o.title.empty() ? ring.name : o.title) + "   F = " + std::to_string(ring.position.axial_force_N).substr(0, 7) +
                     " N, M = " + std::to_string(ring.position.twisting_moment_Nm).substr(0, 7) + " N m (end gap at -x)",
            0.02, 0.95, std::max(14, o.height / 45));
@@ -102,8 +81,8 @@ Image render_ring_3d(const SnapshotRing& ring, const RingViewOptions& o, RingVie
   ren->ResetCamera();
   cam->Zoom(1.3);
   if (info) {
-    info->twist_min_rad = range[0] * 1e-3;
-    info->twist_max_rad = range[1] * 1e-3;
+    info->twist_min_rad = bar_range[0] * 1e-3;
+    info->twist_max_rad = bar_range[1] * 1e-3;
   }
   return win.capture();
 }

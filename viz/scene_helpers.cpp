@@ -4,6 +4,8 @@
 #include <vtkActor2D.h>
 #include <vtkCellArray.h>
 #include <vtkCoordinate.h>
+#include <vtkLookupTable.h>
+#include <vtkScalarBarActor.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -92,6 +94,38 @@ void add_text(vtkRenderer* r, const std::string& text, double x, double y, int f
   p->SetBackgroundColor(1.0, 1.0, 1.0);  // legible over any fill
   p->SetBackgroundOpacity(0.75);
   r->AddActor2D(t);
+}
+
+std::array<double, 2> add_coloured_surface(vtkRenderer* r, vtkPolyData* surface, double lo, double hi,
+                                           const std::string& bar_title, bool edges) {
+  vtkNew<vtkLookupTable> lut;
+  lut->SetHueRange(0.667, 0.0);  // blue (low) to red (high)
+  lut->SetTableRange(lo, hi);
+  lut->Build();
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(surface);
+  mapper->SetLookupTable(lut);
+  mapper->SetScalarRange(lo, hi);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  if (edges) {
+    actor->GetProperty()->EdgeVisibilityOn();
+    actor->GetProperty()->SetEdgeColor(0.2, 0.2, 0.2);
+    actor->GetProperty()->SetLineWidth(0.5);
+  }
+  r->AddActor(actor);
+  vtkNew<vtkScalarBarActor> bar;
+  bar->SetLookupTable(lut);
+  bar->SetTitle(bar_title.c_str());
+  bar->SetNumberOfLabels(5);
+  bar->GetTitleTextProperty()->SetColor(0, 0, 0);
+  bar->GetLabelTextProperty()->SetColor(0, 0, 0);
+  bar->SetPosition(0.87, 0.1);
+  bar->SetWidth(0.1);
+  bar->SetHeight(0.8);
+  r->AddActor2D(bar);
+  const double* range = bar->GetLookupTable()->GetRange();
+  return {range[0], range[1]};
 }
 
 }  // namespace ringtwist::viz

@@ -7,6 +7,7 @@
 #include "mesh/polygon.hpp"
 
 class vtkRenderer;
+class vtkPolyData;
 
 namespace ringtwist::viz {
 
@@ -29,5 +30,11 @@ void add_points(vtkRenderer* r, const std::vector<mesh::Point2>& pts, const Colo
 /// Text at normalised viewport coordinates (0..1 from the bottom-left of the renderer).
 void add_text(vtkRenderer* r, const std::string& text, double x, double y, int font_px, const Colour& c = kText,
               bool bold = false, bool centred = false);
+
+/// A surface coloured by its point scalars on a blue-to-red scale over [lo, hi], with a colour
+/// bar titled `bar_title` at the right edge spanning exactly that range. Returns the range the
+/// lookup table (and so the colour bar) ended up with.
+std::array<double, 2> add_coloured_surface(vtkRenderer* r, vtkPolyData* surface, double lo, double hi, const std::string& bar_title,
+                          bool edges);
 
 }  // namespace ringtwist::viz

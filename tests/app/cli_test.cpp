@@ -9,24 +9,15 @@
 #include <unistd.h>
 #include <string>
 
-#include "test_paths.hpp"
+#include "cli_helpers.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args) {
-  const std::string cmd = std::string(ringtwist::test::kRingtwistExe) + " " + args + " >/dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args) { return ringtwist::test::run_ringtwist(args).status; }
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("ringtwist_cli_" + name + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+fs::path temp_dir(const std::string& name) { return ringtwist::test::fresh_dir("cli_" + name); }
 
 TEST(Cli, VerifyWritesAllPassingCasesAsJson) {
   const fs::path dir = temp_dir("verify");

@@ -11,40 +11,17 @@
 #include <sstream>
 #include <string>
 
-#include "test_paths.hpp"
+#include "cli_helpers.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using ringtwist::test::kCasesDir;
 
-struct CommandResult {
-  int status = -1;
-  std::string output;
-};
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-CommandResult run(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("ringtwist_cycle_log" + std::to_string(::getpid()));
-  const std::string cmd = std::string(ringtwist::test::kRingtwistExe) + " " + args + " >" + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  CommandResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read(log)};
-  fs::remove(log);
-  return r;
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("ringtwist_cycle_" + name + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+using ringtwist::test::CommandResult;
+using ringtwist::test::fresh_dir;
+const auto& run = ringtwist::test::run_ringtwist;
+const auto& read = ringtwist::test::read_text;
 
 void replace_all(std::string& s, const std::string& from, const std::string& to) {
   for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);

@@ -12,42 +12,17 @@
 #include <sstream>
 #include <string>
 
-#include "test_paths.hpp"
+#include "cli_helpers.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using ringtwist::test::kCasesDir;
 
-struct CommandResult {
-  int status = -1;
-  std::string output;
-};
-
-CommandResult run(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("ringtwist_cli_log" + std::to_string(::getpid()));
-  const std::string cmd = std::string(ringtwist::test::kRingtwistExe) + " " + args + " >" + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  fs::remove(log);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, s.str()};
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("ringtwist_" + name + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ringtwist::test::CommandResult;
+using ringtwist::test::fresh_dir;
+const auto& run = ringtwist::test::run_ringtwist;
+const auto& read = ringtwist::test::read_text;
 
 // The shipped top-ring case with one line replaced (or appended if `from` is empty).
 fs::path edited_case(const fs::path& dir, const std::string& from, const std::string& to) {

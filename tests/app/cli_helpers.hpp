@@ -1,0 +1,46 @@
+#pragma once
+// Running the built `ringtwist` from tests: its exit status and everything it printed.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "test_paths.hpp"
+
+namespace ringtwist::test {
+
+struct CommandResult {
+  int status = -1;
+  std::string output;  ///< stdout and stderr
+};
+
+inline std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline CommandResult run_ringtwist(const std::string& args) {
+  const std::filesystem::path log =
+      std::filesystem::temp_directory_path() / ("ringtwist_cli_log" + std::to_string(::getpid()));
+  const std::string cmd = std::string(kRingtwistExe) + " " + args + " >" + log.string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  CommandResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(log)};
+  std::filesystem::remove(log);
+  return r;
+}
+
+/// An empty directory under the system's temporary directory, unique to this process.
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("ringtwist_" + name + std::to_string(::getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+}  // namespace ringtwist::test
