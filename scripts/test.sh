@@ -15,6 +15,7 @@ case "${1:-}" in
     args=(-DRINGTWIST_SANITIZE=ON -DRINGTWIST_WERROR=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
           -DRINGTWIST_BUILD_BENCH=OFF)
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+    export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     ;;
   "") ;;
