@@ -85,28 +85,52 @@ RigidBodyCheck::RigidBodyCheck(const Model& model) {
          rigid_modes_at(model.node(s.node) - c.centroid, c.length_scale_m)).transpose());
     spring_is_linear_.push_back(s.kind == SpringKind::Linear ? 1 : 0);
   }
-  always_restrained_ = free_motions({}).empty();
+  // Per part: the threshold (relative to the Gram with every spring acting) and the rigid
+  // motions left free by the constraints that always act.
+  std::vector<Eigen::Matrix<double, 6, 6>> all(components_.size());
+  for (std::size_t ci = 0; ci < components_.size(); ++ci) all[ci] = components_[ci].fixed_gram;
+  for (std::size_t s = 0; s < spring_rows_.size(); ++s) {
+    const Eigen::Matrix<double, 6, 6> w = spring_rows_[s] * spring_rows_[s].transpose();
+    all[spring_component_[s]] += w;
+    if (spring_is_linear_[s]) components_[spring_component_[s]].fixed_gram += w;
+  }
+  always_restrained_ = true;
+  for (std::size_t ci = 0; ci < components_.size(); ++ci) {
+    Component& c = components_[ci];
+    const double lam_max = std::max(Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(all[ci]).eigenvalues().maxCoeff(), 0.0);
+    c.threshold = kRelativeSingularTolerance * kRelativeSingularTolerance * lam_max;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(c.fixed_gram);
+    std::vector<int> cols;
+    for (int k = 0; k < 6; ++k)
+      if (eig.eigenvalues()[k] <= c.threshold) cols.push_back(k);
+    c.free_basis.resize(6, static_cast<int>(cols.size()));
+    for (std::size_t k = 0; k < cols.size(); ++k) c.free_basis.col(static_cast<int>(k)) = eig.eigenvectors().col(cols[k]);
+    if (!cols.empty()) always_restrained_ = false;
+  }
+  for (std::size_t s = 0; s < spring_rows_.size(); ++s)
+    spring_free_rows_.push_back(components_[spring_component_[s]].free_basis.transpose() * spring_rows_[s]);
 }
 
 std::vector<FreeMotion> RigidBodyCheck::free_motions(const std::vector<char>& spring_acts) const {
   if (always_restrained_) return {};
-  std::vector<Eigen::Matrix<double, 6, 6>> gram;
+  std::vector<Eigen::MatrixXd> gram;
   gram.reserve(components_.size());
-  for (const Component& c : components_) gram.push_back(c.fixed_gram);
-  for (std::size_t s = 0; s < spring_rows_.size(); ++s) {
-    const bool acts = spring_is_linear_[s] || (s < spring_acts.size() && spring_acts[s]);
-    if (acts) gram[spring_component_[s]] += spring_rows_[s] * spring_rows_[s].transpose();
+  for (const Component& c : components_)
+    gram.push_back(Eigen::MatrixXd::Zero(c.free_basis.cols(), c.free_basis.cols()));
+  for (std::size_t s = 0; s < spring_free_rows_.size(); ++s) {
+    if (spring_is_linear_[s] || s >= spring_acts.size() || !spring_acts[s]) continue;
+    const Eigen::VectorXd& p = spring_free_rows_[s];
+    if (p.size() > 0) gram[spring_component_[s]].noalias() += p * p.transpose();
   }
   std::vector<FreeMotion> out;
   for (std::size_t ci = 0; ci < components_.size(); ++ci) {
     const Component& c = components_[ci];
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(gram[ci]);
-    const Eigen::Matrix<double, 6, 1> lam = eig.eigenvalues();
-    const double lam_max = std::max(lam.maxCoeff(), 0.0);
-    const double thresh = kRelativeSingularTolerance * kRelativeSingularTolerance * lam_max;
+    if (c.free_basis.cols() == 0) continue;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(gram[ci]);
     std::vector<Eigen::Matrix<double, 6, 1>> null;
-    for (int k = 0; k < 6; ++k)
-      if (lam[k] <= thresh || lam_max == 0.0) null.push_back(eig.eigenvectors().col(k));
+    for (int k = 0; k < eig.eigenvalues().size(); ++k)
+      if (eig.eigenvalues()[k] <= c.threshold || c.threshold == 0.0)
+        null.push_back(c.free_basis * eig.eigenvectors().col(k));
     if (null.empty()) continue;
     // Prefer canonical motions (translations along / rotations about the global axes through
     // the part's centroid) when they lie in the null space; then the rest of the basis.

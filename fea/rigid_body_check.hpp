@@ -46,11 +46,14 @@ class RigidBodyCheck {
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     double length_scale_m = 0.0;  ///< largest node distance from the centroid (1 m if 0)
     int first_node = 0, last_node = 0, node_count = 0;
-    Eigen::Matrix<double, 6, 6> fixed_gram = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 6> fixed_gram = Eigen::Matrix<double, 6, 6>::Zero();  ///< restraints + linear springs
+    double threshold = 0.0;  ///< eigenvalue below which a Gram direction counts as free
+    Eigen::MatrixXd free_basis;  ///< 6 x k: rigid motions the always-acting constraints leave free
   };
   std::vector<Component> components_;
   std::vector<int> spring_component_;
   std::vector<Eigen::Matrix<double, 6, 1>> spring_rows_;  ///< spring row on rigid modes
+  std::vector<Eigen::VectorXd> spring_free_rows_;  ///< the row projected on its part's free_basis
   std::vector<char> spring_is_linear_;
   bool always_restrained_ = false;
 };

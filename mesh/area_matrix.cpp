@@ -10,16 +10,18 @@
 namespace ringtwist::mesh {
 
 namespace {
-// Solves rows [row_begin, row_end) of the grid with one model, warm-starting each load case
-// from the previous one.
-void sweep_rows(const RingCase& c, const RingSectionProperties& props, int row_begin, int row_end,
-                AreaMatrices& out, std::atomic<int>& done, const ProgressFn& progress, long& iterations) {
+// Solves rows taken one at a time from `next_row` (shared by the threads, so that the work
+// balances) with one model, each load case warm-started from the previous one; a thread's
+// successive rows are run in alternate directions (serpentine in M).
+void sweep_rows(const RingCase& c, const RingSectionProperties& props, std::atomic<int>& next_row, AreaMatrices& out,
+                std::atomic<int>& done, const ProgressFn& progress, long& iterations) {
   RingModel model(c, props);
+  const int nf = static_cast<int>(c.axial_force_grid_N.size());
   const int nm = static_cast<int>(c.twisting_moment_grid_Nm.size());
-  const int total = static_cast<int>(c.axial_force_grid_N.size()) * nm;
+  const int total = nf * nm;
   std::vector<char> state = model.inserted().active;
-  for (int i = row_begin; i < row_end; ++i) {
-    const bool forward = (i - row_begin) % 2 == 0;
+  bool forward = true;
+  for (int i = next_row++; i < nf; i = next_row++) {
     for (int k = 0; k < nm; ++k) {
       const int j = forward ? k : nm - 1 - k;
       const RingPosition p = model.solve(c.axial_force_grid_N[i], c.twisting_moment_grid_Nm[j], &state);
@@ -31,6 +33,7 @@ void sweep_rows(const RingCase& c, const RingSectionProperties& props, int row_b
       const int d = ++done;
       if (progress) progress(d, total);
     }
+    forward = !forward;
   }
 }
 }  // namespace
@@ -60,15 +63,14 @@ AreaMatrices compute_area_matrices(const RingCase& c, int threads, const Progres
   }
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, nf);
-  std::atomic<int> done{0};
+  std::atomic<int> done{0}, next_row{0};
   std::vector<long> iterations(threads, 0);
   std::vector<std::exception_ptr> errors(threads);
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) {
-    const int b = nf * t / threads, e = nf * (t + 1) / threads;
-    pool.emplace_back([&, t, b, e] {
+    pool.emplace_back([&, t] {
       try {
-        sweep_rows(c, props, b, e, out, done, progress, iterations[t]);
+        sweep_rows(c, props, next_row, out, done, progress, iterations[t]);
       } catch (...) {
         errors[t] = std::current_exception();
       }

@@ -3,8 +3,8 @@
 // a grid of total axial force F x total twisting moment M.
 //
 // The sweep solves every load pair from its neighbour's contact state (serpentine order over
-// M within each F row, rows in order), which keeps the active-set iterations short, and splits
-// the F rows into contiguous blocks, one per thread, each with its own RingModel.
+// M within each F row), which keeps the active-set iterations short; the threads, each with its
+// own RingModel, take the F rows one at a time in order.
 #include <atomic>
 #include <functional>
 #include <vector>
