@@ -10,10 +10,10 @@
 namespace ringtwist::mesh {
 
 namespace {
-// Solves rows taken one at a time from `next_row` (shared by the threads, so that the work
-// balances) with one model, each load case warm-started from the previous one; a thread's
-// successive rows are run in alternate directions (serpentine in M).
-void sweep_rows(const RingCase& c, const RingSectionProperties& props, std::atomic<int>& next_row, AreaMatrices& out,
+// Solves rows first_row, first_row + stride, ... (interleaved between the threads, so that the
+// work balances and the result does not depend on timing) with one model, each load case
+// warm-started from the previous one; successive rows run in alternate directions (serpentine).
+void sweep_rows(const RingCase& c, const RingSectionProperties& props, int first_row, int stride, AreaMatrices& out,
                 std::atomic<int>& done, const ProgressFn& progress, long& iterations) {
   RingModel model(c, props);
   const int nf = static_cast<int>(c.axial_force_grid_N.size());
@@ -21,7 +21,7 @@ void sweep_rows(const RingCase& c, const RingSectionProperties& props, std::atom
   const int total = nf * nm;
   std::vector<char> state = model.inserted().active;
   bool forward = true;
-  for (int i = next_row++; i < nf; i = next_row++) {
+  for (int i = first_row; i < nf; i += stride) {
     for (int k = 0; k < nm; ++k) {
       const int j = forward ? k : nm - 1 - k;
       const RingPosition p = model.solve(c.axial_force_grid_N[i], c.twisting_moment_grid_Nm[j], &state);
@@ -63,14 +63,14 @@ AreaMatrices compute_area_matrices(const RingCase& c, int threads, const Progres
   }
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, nf);
-  std::atomic<int> done{0}, next_row{0};
+  std::atomic<int> done{0};
   std::vector<long> iterations(threads, 0);
   std::vector<std::exception_ptr> errors(threads);
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) {
     pool.emplace_back([&, t] {
       try {
-        sweep_rows(c, props, next_row, out, done, progress, iterations[t]);
+        sweep_rows(c, props, t, threads, out, done, progress, iterations[t]);
       } catch (...) {
         errors[t] = std::current_exception();
       }

@@ -4,7 +4,8 @@
 //
 // The sweep solves every load pair from its neighbour's contact state (serpentine order over
 // M within each F row), which keeps the active-set iterations short; the threads, each with its
-// own RingModel, take the F rows one at a time in order.
+// own RingModel, take interleaved F rows (thread t: rows t, t + T, ...), so that the work
+// balances and the result is the same on every run.
 #include <atomic>
 #include <functional>
 #include <vector>

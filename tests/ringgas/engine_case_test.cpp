@@ -66,15 +66,28 @@ TEST(EngineCase, SecondRingLiftsLateInCompression) {
   EXPECT_LT(scaled_position(r, 1, 420), 0.2 * d);  // pushed back down as the second land fills
 }
 
-TEST(EngineCase, BlowByConvergesWithTheIntegrationTolerance) {
-  std::vector<double> b;
-  for (double tol : {1e-5, 1e-6, 1e-7}) {
+// Against a reference at relative tolerance 1e-8: the error of the default 1e-6 is well below
+// that of 1e-4 and below 0.1 %, for the blow-by and for the flows through each end gap and
+// from the chamber.
+TEST(EngineCase, FlowsConvergeWithTheIntegrationTolerance) {
+  std::vector<CycleResult> r;
+  for (double tol : {1e-4, 1e-6, 1e-8}) {
     EngineCase e = shipped();
     e.cycle.relative_tolerance = tol;
-    b.push_back(run_cycles(e).blowby_kg_per_cycle);
+    r.push_back(run_cycles(e));
   }
-  EXPECT_LT(std::abs(b[1] - b[2]), std::abs(b[0] - b[2]) + 1e-3 * b[2] * 1e-3);
-  EXPECT_LT(std::abs(b[1] - b[2]), 2e-3 * b[2]);  // the default 1e-6 is within 0.2 %
+  auto net = [](const CycleResult& c, const std::string& path) {
+    for (const PathTotal& p : c.paths)
+      if (p.name == path) return p.forward_kg - p.backward_kg;
+    return c.blowby_kg_per_cycle;  // "blow-by"
+  };
+  for (const char* path : {"blow-by", "top ring end gap", "second ring end gap", "oil ring end gap", "chamber - top land"}) {
+    const double ref = net(r[2], path);
+    const double e4 = std::abs(net(r[0], path) - ref), e6 = std::abs(net(r[1], path) - ref);
+    EXPECT_LT(e6, 1e-3 * std::abs(ref)) << path;
+    EXPECT_LT(e6, e4) << path;
+  }
+  for (const CycleResult& c : r) EXPECT_LE(c.mass_residual_rel, 1e-9);
 }
 
 TEST(EngineCase, BlowByConvergesWithTheOutputStep) {
