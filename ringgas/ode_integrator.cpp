@@ -22,7 +22,7 @@ struct OdeIntegrator::Impl {
   OdeStats extra;
   int n = 0;
   std::vector<char> skip_column;
-  std::vector<double> f0, f1, ywork;
+  void* embedded = nullptr;  ///< EmbeddedSolver (owned by LS)
   ~Impl() {
     if (cvode) CVodeFree(&cvode);
     if (LS) SUNLinSolFree(LS);
@@ -42,77 +42,50 @@ int root_callback(realtype t, N_Vector y, realtype* g, void* data) {
   static_cast<OdeIntegrator::Impl*>(data)->system->roots(t, N_VGetArrayPointer(y), g);
   return 0;
 }
-// Dense finite-difference Jacobian (as CVODE's own: increment sqrt(eps) max(|y_j|, 1/w_j)),
-// skipping the columns of quadrature components, which are zero.
-int jacobian_callback(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void* data, N_Vector, N_Vector, N_Vector) {
-  auto* m = static_cast<OdeIntegrator::Impl*>(data);
-  const double* yv = N_VGetArrayPointer(y);
-  const double* f = N_VGetArrayPointer(fy);
-  m->ywork.assign(yv, yv + m->n);
-  m->f1.resize(static_cast<std::size_t>(m->n));
-  const double eps = std::sqrt(2.2e-16);
-  N_Vector ewt = N_VClone(y);
-  CVodeGetErrWeights(m->cvode, ewt);
-  const double* w = N_VGetArrayPointer(ewt);
-  for (int j = 0; j < m->n; ++j) {
-    double* col = SUNDenseMatrix_Column(J, j);
-    if (m->skip_column[j]) {
-      for (int i = 0; i < m->n; ++i) col[i] = 0.0;
-      continue;
-    }
-    const double inc = eps * std::max(std::abs(yv[j]), 1.0 / w[j]);
-    m->ywork[j] = yv[j] + inc;
-    if (!m->system->rhs(t, m->ywork.data(), m->f1.data())) { N_VDestroy(ewt); return 1; }
-    for (int i = 0; i < m->n; ++i) col[i] = (m->f1[i] - f[i]) / inc;
-    m->ywork[j] = yv[j];
-  }
-  N_VDestroy(ewt);
-  return 0;
-}
-
-// Newton matrix M = I - gamma J where the quadrature columns of J are zero:
+// The Newton matrix M = I - gamma J, with J's quadrature columns zero:
 //   M = [M_dd  0; M_qd  I]  (d: dynamic components, q: quadratures)
-// so M x = b is solved with an LU of the small block M_dd and one product:
-//   x_d = M_dd^-1 b_d,  x_q = b_q - M_qd x_d.
-struct BlockSolver {
+// is handled by a "matrix-embedded" linear solver that keeps only J_dd and J_qd and solves
+// x_d = M_dd^-1 b_d, x_q = b_q + gamma J_qd x_d. (CVODE calls no setup for such a solver, so
+// the solve prepares itself.) The small block is refactored whenever CVODE's gamma changed: an
+// exact Newton matrix for the current step, at the cost of a tiny LU. J is a forward-difference
+// Jacobian over the dynamic columns (increment sqrt(eps) max(|y_j|, 1/w_j), as CVODE's own),
+// reused like CVODE does: recomputed after a restart, after a nonlinear convergence failure, or
+// every kJacobianAge steps.
+constexpr long kJacobianAge = 50;
+
+struct EmbeddedSolver {
+  OdeIntegrator::Impl* owner = nullptr;
   std::vector<int> dynamic, quadrature;
+  Eigen::MatrixXd Jdd, Jqd;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-  Eigen::MatrixXd Mqd;
+  double gamma = 0.0;
+  bool jacobian_stale = true;
+  long steps_at_jacobian = 0, convfails_at_jacobian = 0;
+  std::vector<double> y, f0, f1;
 };
 
-SUNLinearSolver_Type block_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-SUNLinearSolver_ID block_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-int block_initialize(SUNLinearSolver) { return 0; }
-int block_setup(SUNLinearSolver S, SUNMatrix A) {
-  auto* b = static_cast<BlockSolver*>(S->content);
-  const int nd = static_cast<int>(b->dynamic.size()), nq = static_cast<int>(b->quadrature.size());
-  Eigen::MatrixXd Mdd(nd, nd);
-  b->Mqd.resize(nq, nd);
-  for (int c = 0; c < nd; ++c) {
-    const double* col = SUNDenseMatrix_Column(A, b->dynamic[c]);
-    for (int r = 0; r < nd; ++r) Mdd(r, c) = col[b->dynamic[r]];
-    for (int r = 0; r < nq; ++r) b->Mqd(r, c) = col[b->quadrature[r]];
-  }
-  b->lu.compute(Mdd);
-  const Eigen::VectorXd d = b->lu.matrixLU().diagonal().cwiseAbs();
-  return d.allFinite() && d.minCoeff() > 0.0 ? 0 : 1;  // > 0: CVODE retries with a new Jacobian
-}
-int block_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector rhs, realtype) {
-  auto* b = static_cast<BlockSolver*>(S->content);
+SUNLinearSolver_Type embedded_type(SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; }
+SUNLinearSolver_ID embedded_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int embedded_initialize(SUNLinearSolver) { return 0; }
+
+int embedded_prepare(EmbeddedSolver* e);
+int embedded_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector rhs, realtype) {
+  auto* e = static_cast<EmbeddedSolver*>(S->content);
+  if (const int r = embedded_prepare(e); r != 0) return SUNLS_PACKAGE_FAIL_REC;
   const double* bv = N_VGetArrayPointer(rhs);
   double* xv = N_VGetArrayPointer(x);
-  const int nd = static_cast<int>(b->dynamic.size()), nq = static_cast<int>(b->quadrature.size());
+  const int nd = static_cast<int>(e->dynamic.size()), nq = static_cast<int>(e->quadrature.size());
   Eigen::VectorXd bd(nd);
-  for (int r = 0; r < nd; ++r) bd[r] = bv[b->dynamic[r]];
-  const Eigen::VectorXd xd = b->lu.solve(bd);
-  const Eigen::VectorXd mx = b->Mqd * xd;
-  for (int r = 0; r < nd; ++r) xv[b->dynamic[r]] = xd[r];
-  for (int r = 0; r < nq; ++r) xv[b->quadrature[r]] = bv[b->quadrature[r]] - mx[r];
+  for (int r = 0; r < nd; ++r) bd[r] = bv[e->dynamic[r]];
+  const Eigen::VectorXd xd = e->lu.solve(bd);
+  const Eigen::VectorXd jx = e->Jqd * xd;
+  for (int r = 0; r < nd; ++r) xv[e->dynamic[r]] = xd[r];
+  for (int r = 0; r < nq; ++r) xv[e->quadrature[r]] = bv[e->quadrature[r]] + e->gamma * jx[r];
   return 0;
 }
-int block_free(SUNLinearSolver S) {
+int embedded_free(SUNLinearSolver S) {
   if (!S) return 0;
-  delete static_cast<BlockSolver*>(S->content);
+  delete static_cast<EmbeddedSolver*>(S->content);
   S->content = nullptr;
   SUNLinSolFreeEmpty(S);
   return 0;
@@ -123,6 +96,56 @@ void check(int flag, const char* what) {
 }
 // CVODE's (and the SUNDIALS logger's) error output goes to our exceptions instead of stderr.
 void quiet_errors(int, const char*, const char*, char*, void*) {}
+}  // namespace
+
+namespace {
+int embedded_prepare(EmbeddedSolver* e) {
+  OdeIntegrator::Impl& m = *e->owner;
+  realtype gamma = 0;
+  CVodeGetCurrentGamma(m.cvode, &gamma);
+  long nst = 0, ncf = 0;
+  CVodeGetNumSteps(m.cvode, &nst);
+  CVodeGetNumNonlinSolvConvFails(m.cvode, &ncf);
+  const bool new_jacobian =
+      e->jacobian_stale || nst - e->steps_at_jacobian >= kJacobianAge || ncf != e->convfails_at_jacobian;
+  if (!new_jacobian && gamma == e->gamma) return 0;  // the factor is current
+  e->gamma = gamma;
+  if (new_jacobian) {
+    N_Vector ycur = nullptr;
+    realtype t = 0;
+    CVodeGetCurrentState(m.cvode, &ycur);
+    CVodeGetCurrentTime(m.cvode, &t);
+    const double* yv = N_VGetArrayPointer(ycur);
+    e->y.assign(yv, yv + m.n);
+    e->f0.resize(static_cast<std::size_t>(m.n));
+    e->f1.resize(static_cast<std::size_t>(m.n));
+    if (!m.system->rhs(t, e->y.data(), e->f0.data())) return 1;
+    N_Vector ewt = N_VClone(ycur);
+    CVodeGetErrWeights(m.cvode, ewt);
+    const double* w = N_VGetArrayPointer(ewt);
+    const int nd = static_cast<int>(e->dynamic.size()), nq = static_cast<int>(e->quadrature.size());
+    e->Jdd.resize(nd, nd);
+    e->Jqd.resize(nq, nd);
+    const double eps = std::sqrt(2.2e-16);
+    for (int c = 0; c < nd; ++c) {
+      const int j = e->dynamic[c];
+      const double inc = eps * std::max(std::abs(yv[j]), 1.0 / w[j]);
+      e->y[j] = yv[j] + inc;
+      const bool ok = m.system->rhs(t, e->y.data(), e->f1.data());
+      e->y[j] = yv[j];
+      if (!ok) { N_VDestroy(ewt); return 1; }
+      for (int r = 0; r < nd; ++r) e->Jdd(r, c) = (e->f1[e->dynamic[r]] - e->f0[e->dynamic[r]]) / inc;
+      for (int r = 0; r < nq; ++r) e->Jqd(r, c) = (e->f1[e->quadrature[r]] - e->f0[e->quadrature[r]]) / inc;
+    }
+    N_VDestroy(ewt);
+    e->jacobian_stale = false;
+    e->steps_at_jacobian = nst;
+    e->convfails_at_jacobian = ncf;
+  }
+  e->lu.compute(Eigen::MatrixXd::Identity(e->Jdd.rows(), e->Jdd.cols()) - e->gamma * e->Jdd);
+  const Eigen::VectorXd d = e->lu.matrixLU().diagonal().cwiseAbs();
+  return d.allFinite() && d.minCoeff() > 0.0 ? 0 : 1;  // > 0: CVODE retries with a smaller step
+}
 }  // namespace
 
 OdeIntegrator::OdeIntegrator(OdeSystem& system, const OdeOptions& o, double t0, const std::vector<double>& y0)
@@ -145,24 +168,23 @@ OdeIntegrator::OdeIntegrator(OdeSystem& system, const OdeOptions& o, double t0, 
   check(CVodeInit(m.cvode, rhs_callback, t0, m.y), "CVodeInit");
   check(CVodeSetUserData(m.cvode, &m), "CVodeSetUserData");
   check(CVodeSVtolerances(m.cvode, o.relative_tolerance, m.abstol), "CVodeSVtolerances");
-  m.A = SUNDenseMatrix(m.n, m.n, m.ctx);
   m.skip_column.assign(static_cast<std::size_t>(m.n), 0);
   for (int q : system.quadrature_components())
     if (q >= 0 && q < m.n) m.skip_column[q] = 1;
   {
-    auto* block = new BlockSolver;
-    for (int i = 0; i < m.n; ++i) (m.skip_column[i] ? block->quadrature : block->dynamic).push_back(i);
+    auto* e = new EmbeddedSolver;
+    e->owner = &m;
+    for (int i = 0; i < m.n; ++i) (m.skip_column[i] ? e->quadrature : e->dynamic).push_back(i);
     m.LS = SUNLinSolNewEmpty(m.ctx);
-    m.LS->content = block;
-    m.LS->ops->gettype = block_type;
-    m.LS->ops->getid = block_id;
-    m.LS->ops->initialize = block_initialize;
-    m.LS->ops->setup = block_setup;
-    m.LS->ops->solve = block_solve;
-    m.LS->ops->free = block_free;
+    m.LS->content = e;
+    m.LS->ops->gettype = embedded_type;
+    m.LS->ops->getid = embedded_id;
+    m.LS->ops->initialize = embedded_initialize;
+    m.LS->ops->solve = embedded_solve;
+    m.LS->ops->free = embedded_free;
+    m.embedded = e;
   }
-  check(CVodeSetLinearSolver(m.cvode, m.LS, m.A), "CVodeSetLinearSolver");
-  check(CVodeSetJacFn(m.cvode, jacobian_callback), "CVodeSetJacFn");
+  check(CVodeSetLinearSolver(m.cvode, m.LS, nullptr), "CVodeSetLinearSolver");
   check(CVodeSetMaxNumSteps(m.cvode, o.max_steps_per_call), "CVodeSetMaxNumSteps");
   if (o.max_step > 0) check(CVodeSetMaxStep(m.cvode, o.max_step), "CVodeSetMaxStep");
   if (o.nonlinear_convergence > 0)
@@ -181,6 +203,7 @@ void OdeIntegrator::reset(double t, const std::vector<double>& y) {
   m.extra.rhs_evaluations += v;
   for (int i = 0; i < m.n; ++i) NV_Ith_S(m.y, i) = y[i];
   check(CVodeReInit(m.cvode, t, m.y), "CVodeReInit");
+  static_cast<EmbeddedSolver*>(m.embedded)->jacobian_stale = true;  // counters restart at 0
   ++m.extra.restarts;
   t_ = t;
   y_ = y;

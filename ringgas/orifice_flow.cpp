@@ -4,7 +4,15 @@
 
 namespace ringtwist::ringgas {
 
-double critical_pressure_ratio(double gamma) { return std::pow(2.0 / (gamma + 1.0), gamma / (gamma - 1.0)); }
+double critical_pressure_ratio(double gamma) {
+  // Called for every flow evaluation with the same gamma: remember the last one.
+  thread_local double last_gamma = 0.0, last_ratio = 0.0;
+  if (gamma != last_gamma) {
+    last_ratio = std::pow(2.0 / (gamma + 1.0), gamma / (gamma - 1.0));
+    last_gamma = gamma;
+  }
+  return last_ratio;
+}
 
 namespace {
 // Unsigned flow from upstream (p1, T1) to a downstream ratio r = p2/p1 <= 1 (no band).
