@@ -50,8 +50,9 @@ std::string area_matrices_csv(const mesh::AreaMatrices& a) {
   char buf[160];
   for (std::size_t i = 0; i < a.axial_force_N.size(); ++i)
     for (std::size_t k = 0; k < a.twisting_moment_Nm.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%.10g,%d\n", a.axial_force_N[i], a.twisting_moment_Nm[k],
-                    a.area_above_m2[i][k], a.area_below_m2[i][k], a.floating[i][k] ? 1 : 0);
+      std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%.10g,%d\n", a.axial_force_N[i],
+                    a.twisting_moment_Nm[k], a.area_above_m2[i][k], a.area_below_m2[i][k],
+                    a.floating[i][k] ? 1 : 0);
       s << buf;
     }
   return s.str();
@@ -78,7 +79,8 @@ mesh::AreaMatrices read_area_matrices_json(const std::string& file, AreaMatrices
     a.area_below_m2 = need("area_below_m2").get<std::vector<std::vector<double>>>();
     a.side_clearance_m = need("side_clearance_m").get<double>();
     a.throat_circumference_m = need("throat_circumference_m").get<double>();
-    if (j.contains("static_twist_mean_rad")) a.static_twist_mean_rad = j["static_twist_mean_rad"].get<double>();
+    if (j.contains("static_twist_mean_rad"))
+      a.static_twist_mean_rad = j["static_twist_mean_rad"].get<double>();
     if (ring) {
       const nlohmann::json& r = need("ring");
       ring->radial_width_m = r.at("radial_width_m").get<double>();
@@ -94,15 +96,18 @@ mesh::AreaMatrices read_area_matrices_json(const std::string& file, AreaMatrices
   const std::size_t nf = a.axial_force_N.size(), nm = a.twisting_moment_Nm.size();
   if (nf < 2 || nm < 2) throw std::runtime_error(file + ": the grids need at least 2 points each");
   for (const auto* m : {&a.area_above_m2, &a.area_below_m2}) {
-    if (m->size() != nf) throw std::runtime_error(file + ": area matrix rows do not match axial_force_N");
+    if (m->size() != nf)
+      throw std::runtime_error(file + ": area matrix rows do not match axial_force_N");
     for (const auto& row : *m)
-      if (row.size() != nm) throw std::runtime_error(file + ": area matrix columns do not match twisting_moment_Nm");
+      if (row.size() != nm)
+        throw std::runtime_error(file + ": area matrix columns do not match twisting_moment_Nm");
   }
   a.floating.assign(nf, std::vector<char>(nm, 0));
   return a;
 }
 
-void check_area_matrices_ring(const std::string& file, const AreaMatricesRing& r, const mesh::RingCase& c) {
+void check_area_matrices_ring(const std::string& file, const AreaMatricesRing& r,
+                              const mesh::RingCase& c) {
   const struct {
     const char* what;
     double file_value, case_value;
@@ -114,9 +119,10 @@ void check_area_matrices_ring(const std::string& file, const AreaMatricesRing& r
                 {"tangential force [N]", r.tangential_force_N, c.tangential_force_N}};
   for (const auto& k : checks)
     if (std::abs(k.file_value - k.case_value) > 1e-9 * std::max(std::abs(k.case_value), 1e-12))
-      throw std::runtime_error(file + ": the area matrices were computed for a different ring: " + k.what + " " +
-                               std::to_string(k.file_value) + " in the file, " + std::to_string(k.case_value) +
-                               " in the ring case; recompute them with `ringtwist areas`");
+      throw std::runtime_error(
+          file + ": the area matrices were computed for a different ring: " + k.what + " " +
+          std::to_string(k.file_value) + " in the file, " + std::to_string(k.case_value) +
+          " in the ring case; recompute them with `ringtwist areas`");
 }
 
 }  // namespace ringtwist::app

@@ -22,9 +22,11 @@ struct AreaMatricesRing {
 };
 
 /// Reads areas.json (as written above). Throws std::runtime_error naming the file and field.
-mesh::AreaMatrices read_area_matrices_json(const std::string& file, AreaMatricesRing* ring = nullptr);
+mesh::AreaMatrices read_area_matrices_json(const std::string& file,
+                                           AreaMatricesRing* ring = nullptr);
 
 /// Throws std::runtime_error if `ring` (from an areas.json) is not the ring of case `c`.
-void check_area_matrices_ring(const std::string& file, const AreaMatricesRing& ring, const mesh::RingCase& c);
+void check_area_matrices_ring(const std::string& file, const AreaMatricesRing& ring,
+                              const mesh::RingCase& c);
 
 }  // namespace ringtwist::app

@@ -1,9 +1,10 @@
 #include "app/atomic_write.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
-#include <unistd.h>
 
 namespace ringtwist::app {
 
@@ -11,7 +12,8 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   const std::filesystem::path parent = path.has_parent_path() ? path.parent_path() : ".";
   std::error_code ec;
   std::filesystem::create_directories(parent, ec);
-  if (ec) throw std::runtime_error("cannot create directory " + parent.string() + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot create directory " + parent.string() + ": " + ec.message());
   const std::filesystem::path tmp =
       parent / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()));
   {

@@ -1,11 +1,11 @@
 #include "app/cycle_command.hpp"
 
 #include <chrono>
-#include <functional>
-#include <memory>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -37,8 +37,10 @@ std::string cycle_csv(const ringgas::EngineCase& e, const ringgas::CycleResult& 
   for (const std::string& v : r.volume_names) s << ",p_" << column_name(v) << "_Pa";
   for (const ringgas::RingInPack& ring : e.rings) {
     const std::string n = column_name(ring.name);
-    s << "," << n << (ring.mode == ringgas::RingMode::Twist ? "_scaled_area_ratio_m" : "_position_m") << ","
-      << n << "_axial_force_N," << n << "_twisting_moment_Nm," << n << "_area_above_m2," << n << "_area_below_m2";
+    s << "," << n
+      << (ring.mode == ringgas::RingMode::Twist ? "_scaled_area_ratio_m" : "_position_m") << ","
+      << n << "_axial_force_N," << n << "_twisting_moment_Nm," << n << "_area_above_m2," << n
+      << "_area_below_m2";
   }
   for (const ringgas::PathTotal& p : r.paths) s << ",mdot_" << column_name(p.name) << "_kg_s";
   s << "\n";
@@ -65,7 +67,8 @@ std::string cycle_csv(const ringgas::EngineCase& e, const ringgas::CycleResult& 
   return s.str();
 }
 
-nlohmann::json summary_json(const ringgas::EngineCase& e, const ringgas::CycleResult& r, double seconds) {
+nlohmann::json summary_json(const ringgas::EngineCase& e, const ringgas::CycleResult& r,
+                            double seconds) {
   nlohmann::json j;
   j["case"] = e.name;
   j["cycles"] = r.cycles;
@@ -78,8 +81,12 @@ nlohmann::json summary_json(const ringgas::EngineCase& e, const ringgas::CycleRe
   j["mass_residual_rel"] = r.mass_residual_rel;
   nlohmann::json paths = nlohmann::json::array();
   for (const ringgas::PathTotal& p : r.paths)
-    paths.push_back({{"name", p.name}, {"from", p.from}, {"to", p.to}, {"forward_kg_per_cycle", p.forward_kg},
-                     {"backward_kg_per_cycle", p.backward_kg}, {"net_kg_per_cycle", p.forward_kg - p.backward_kg}});
+    paths.push_back({{"name", p.name},
+                     {"from", p.from},
+                     {"to", p.to},
+                     {"forward_kg_per_cycle", p.forward_kg},
+                     {"backward_kg_per_cycle", p.backward_kg},
+                     {"net_kg_per_cycle", p.forward_kg - p.backward_kg}});
   j["paths"] = paths;
   nlohmann::json rings = nlohmann::json::array();
   for (std::size_t k = 0; k < e.rings.size(); ++k) {
@@ -98,10 +105,13 @@ nlohmann::json summary_json(const ringgas::EngineCase& e, const ringgas::CycleRe
   j["rings"] = rings;
   j["peak_chamber_pressure_Pa"] = e.chamber.peak_Pa();
   j["speed_rpm"] = e.speed_rpm;
-  j["integrator"] = {{"steps", r.ode.steps}, {"rhs_evaluations", r.ode.rhs_evaluations}, {"events", r.ode.events}};
+  j["integrator"] = {
+      {"steps", r.ode.steps}, {"rhs_evaluations", r.ode.rhs_evaluations}, {"events", r.ode.events}};
   j["wall_time_s"] = seconds;
-  j["conventions"] = "SI units; crank angle 0 = TDC at the start of intake; mass flow positive from a path's "
-                     "'from' volume to its 'to' volume; " + std::string(kSignNote);
+  j["conventions"] =
+      "SI units; crank angle 0 = TDC at the start of intake; mass flow positive from a path's "
+      "'from' volume to its 'to' volume; " +
+      std::string(kSignNote);
   return j;
 }
 
@@ -122,30 +132,43 @@ std::pair<double, double> loads_at(const ringgas::CycleResult& r, std::size_t k,
 
 void add_cycle_command(CLI::App& app, CycleOptionsCli& o, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
-      "cycle", std::string("Run the coupled gas / ring cycle of an engine case until cyclic convergence; writes "
-                           "DIR/cycle.csv and DIR/summary.json. ") + kSignNote);
-  cmd->add_option("case", o.case_file, "Engine case file (TOML)")->required()->check(CLI::ExistingFile);
+      "cycle",
+      std::string(
+          "Run the coupled gas / ring cycle of an engine case until cyclic convergence; writes "
+          "DIR/cycle.csv and DIR/summary.json. ") +
+          kSignNote);
+  cmd->add_option("case", o.case_file, "Engine case file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", o.out_dir, "Output directory")->capture_default_str();
-  cmd->add_option("--positions", o.positions_deg, "Crank angles [deg] for the FE ring-position post-pass")
+  cmd->add_option("--positions", o.positions_deg,
+                  "Crank angles [deg] for the FE ring-position post-pass")
       ->delimiter(',');
-  cmd->add_option("--threads", o.threads, "Threads for area matrices computed on the fly (0: all cores)");
-  cmd->add_flag("--png", o.png, "Also draw pressures.png, positions.png, flows.png (and, with --positions, the rings "
-                                "in their grooves at each angle: groove_<deg>deg.png)");
-  cmd->add_flag("--vtk", o.vtk, "With --positions: the FE rings as ring<k>_<deg>deg.vtu and ring<k>.pvd series");
+  cmd->add_option("--threads", o.threads,
+                  "Threads for area matrices computed on the fly (0: all cores)");
+  cmd->add_flag(
+      "--png", o.png,
+      "Also draw pressures.png, positions.png, flows.png (and, with --positions, the rings "
+      "in their grooves at each angle: groove_<deg>deg.png)");
+  cmd->add_flag("--vtk", o.vtk,
+                "With --positions: the FE rings as ring<k>_<deg>deg.vtu and ring<k>.pvd series");
   add_size_option(cmd, o.size);
   cmd->callback([&o, &exit_code] { exit_code = run_cycle(o); });
 }
 
 int run_cycle(const CycleOptionsCli& o) {
   for (double a : o.positions_deg)
-    if (!std::isfinite(a)) throw std::runtime_error("--positions: crank angles must be finite numbers");
+    if (!std::isfinite(a))
+      throw std::runtime_error("--positions: crank angles must be finite numbers");
   EngineCaseReadOptions ro;
   ro.area_threads = o.threads;
   const ringgas::EngineCase e = read_engine_case(o.case_file, ro);
   const auto t0 = std::chrono::steady_clock::now();
   const ringgas::CycleResult r = ringgas::run_cycles(e);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (o.vtk && o.positions_deg.empty()) throw std::runtime_error("--vtk needs --positions (the crank angles to export)");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (o.vtk && o.positions_deg.empty())
+    throw std::runtime_error("--vtk needs --positions (the crank angles to export)");
   const std::filesystem::path dir(o.out_dir);
   std::string positions;
   // FE post-pass: every ring at every requested crank angle; pictures and VTK files are made
@@ -157,7 +180,8 @@ int run_cycle(const CycleOptionsCli& o) {
     pj["crank_angle_deg"] = o.positions_deg;
     pj["rings"] = nlohmann::json::array();
     std::vector<std::unique_ptr<mesh::RingModel>> models;
-    for (const ringgas::RingInPack& ring : e.rings) models.push_back(std::make_unique<mesh::RingModel>(ring.ring));
+    for (const ringgas::RingInPack& ring : e.rings)
+      models.push_back(std::make_unique<mesh::RingModel>(ring.ring));
     std::vector<nlohmann::json> lists(e.rings.size(), nlohmann::json::array());
     std::vector<std::vector<viz::SeriesEntry>> series(e.rings.size());
     for (double a : o.positions_deg) {
@@ -187,16 +211,19 @@ int run_cycle(const CycleOptionsCli& o) {
         char title[64];
         std::snprintf(title, sizeof title, "crank angle %.1f deg", a);
         so.title = title;
-        pictures.emplace_back(std::string("groove_") + tag + ".png", viz::render_groove_snapshot(snaps, so));
+        pictures.emplace_back(std::string("groove_") + tag + ".png",
+                              viz::render_groove_snapshot(snaps, so));
       }
     }
-    for (std::size_t k = 0; k < e.rings.size(); ++k) pj["rings"].push_back({{"name", e.rings[k].name}, {"positions", lists[k]}});
+    for (std::size_t k = 0; k < e.rings.size(); ++k)
+      pj["rings"].push_back({{"name", e.rings[k].name}, {"positions", lists[k]}});
     positions = pj.dump(1) + "\n";
     if (o.vtk)
       for (std::size_t k = 0; k < e.rings.size(); ++k) {
         const std::vector<viz::SeriesEntry> entries = series[k];
         const std::string pvd = "ring" + std::to_string(k) + ".pvd";
-        vtk_writes.push_back([dir, pvd, entries] { viz::write_pvd(entries, (dir / pvd).string()); });
+        vtk_writes.push_back(
+            [dir, pvd, entries] { viz::write_pvd(entries, (dir / pvd).string()); });
       }
   }
   if (o.png) {
@@ -215,10 +242,13 @@ int run_cycle(const CycleOptionsCli& o) {
   for (const auto& w : vtk_writes) w();
   if (!positions.empty()) write_file_atomically(dir / "positions.json", positions);
   write_file_atomically(dir / "summary.json", summary_json(e, r, seconds).dump(1) + "\n");
-  std::printf("%s: %d cycles (%s), %.2f s\n", e.name.c_str(), r.cycles, r.converged ? "converged" : "NOT converged",
-              seconds);
-  std::printf("blow-by %.4g mg/cycle = %.4g L/min (0 degC, 1 atm); back flow %.4g mg/cycle; mass residual %.2e\n",
-              r.blowby_kg_per_cycle * 1e6, r.blowby_L_per_min, r.backflow_kg_per_cycle * 1e6, r.mass_residual_rel);
+  std::printf("%s: %d cycles (%s), %.2f s\n", e.name.c_str(), r.cycles,
+              r.converged ? "converged" : "NOT converged", seconds);
+  std::printf(
+      "blow-by %.4g mg/cycle = %.4g L/min (0 degC, 1 atm); back flow %.4g mg/cycle; mass residual "
+      "%.2e\n",
+      r.blowby_kg_per_cycle * 1e6, r.blowby_L_per_min, r.backflow_kg_per_cycle * 1e6,
+      r.mass_residual_rel);
   std::printf("wrote %s\n", dir.c_str());
   return r.converged ? 0 : 3;
 }

@@ -16,7 +16,8 @@ struct CycleOptionsCli {
   std::string out_dir = "out";
   std::vector<double> positions_deg;
   int threads = 0;
-  bool png = false;  ///< pressures.png, positions.png, flows.png (+ groove_<deg>deg.png with --positions)
+  bool png =
+      false;  ///< pressures.png, positions.png, flows.png (+ groove_<deg>deg.png with --positions)
   bool vtk = false;  ///< with --positions: ring<k>_<deg>deg.vtu and a ring<k>.pvd series
   PictureSize size;
 };

@@ -35,8 +35,8 @@ double optional_value(TableReader& t, const std::string& key, double fallback, d
   return v ? *v * scale : fallback;
 }
 
-ringgas::PressureTrace read_chamber(TableReader& ch, const std::string& file, const ringgas::EngineCase& e,
-                                    double compression_ratio) {
+ringgas::PressureTrace read_chamber(TableReader& ch, const std::string& file,
+                                    const ringgas::EngineCase& e, double compression_ratio) {
   const std::string source = ch.string("source", {"generated", "trace"});
   if (source == "trace") {
     const auto trace_file = ch.optional_string("trace_file");
@@ -60,7 +60,8 @@ ringgas::PressureTrace read_chamber(TableReader& ch, const std::string& file, co
   const double vacuum = g.number("manifold_vacuum_inHg", "[0, 29]");
   if (vacuum < 0 || vacuum > 29) g.fail("manifold_vacuum_inHg", "must be in [0, 29] inHg");
   p.manifold_pressure_Pa = 101325.0 - vacuum * kInHg_Pa;
-  p.exhaust_pressure_Pa = optional_value(g, "exhaust_pressure_kPa", p.exhaust_pressure_Pa / 1e3, 1e3);
+  p.exhaust_pressure_Pa =
+      optional_value(g, "exhaust_pressure_kPa", p.exhaust_pressure_Pa / 1e3, 1e3);
   p.intake_temperature_K = optional_value(g, "intake_temperature_K", p.intake_temperature_K);
   p.volumetric_efficiency = optional_value(g, "volumetric_efficiency", p.volumetric_efficiency);
   p.air_fuel_ratio = optional_value(g, "air_fuel_ratio", p.air_fuel_ratio);
@@ -78,14 +79,16 @@ ringgas::PressureTrace read_chamber(TableReader& ch, const std::string& file, co
   }
 }
 
-ringgas::RingInPack read_ring(TableReader& r, const std::string& file, const EngineCaseReadOptions& o, bool last) {
+ringgas::RingInPack read_ring(TableReader& r, const std::string& file,
+                              const EngineCaseReadOptions& o, bool last) {
   ringgas::RingInPack ring;
   ring.name = r.optional_string("name").value_or("ring");
   const std::string case_file = relative_to(file, r.optional_string("case").value_or(""));
   if (!r.has("case")) r.fail("case", "missing: the ring case file (TOML) of this ring");
   if (!fs::exists(case_file)) r.fail("case", "no such file: " + case_file);
   ring.ring = read_ring_case(case_file);
-  ring.mode = r.string("mode", {"twist", "no_twist"}) == "twist" ? ringgas::RingMode::Twist : ringgas::RingMode::NoTwist;
+  ring.mode = r.string("mode", {"twist", "no_twist"}) == "twist" ? ringgas::RingMode::Twist
+                                                                 : ringgas::RingMode::NoTwist;
   if (r.has("mass_g")) {
     ring.mass_kg = positive(r, "mass_g", 1e-3);
   } else {  // rho A times the centroid-line length
@@ -138,8 +141,10 @@ ringgas::EngineCase read_engine_case(const std::string& file, const EngineCaseRe
   eng.reject_unknown();
   TableReader gas = root.table("gas", false);
   e.gas.gamma = optional_value(gas, "gamma", e.gas.gamma);
-  e.gas.discharge_coefficient = optional_value(gas, "discharge_coefficient", e.gas.discharge_coefficient);
-  e.gas.gas_constant_J_per_kgK = optional_value(gas, "gas_constant_J_per_kgK", e.gas.gas_constant_J_per_kgK);
+  e.gas.discharge_coefficient =
+      optional_value(gas, "discharge_coefficient", e.gas.discharge_coefficient);
+  e.gas.gas_constant_J_per_kgK =
+      optional_value(gas, "gas_constant_J_per_kgK", e.gas.gas_constant_J_per_kgK);
   gas.reject_unknown();
   TableReader cc = root.table("crankcase", false);
   e.crankcase_pressure_Pa = optional_value(cc, "pressure_kPa", e.crankcase_pressure_Pa / 1e3, 1e3);
@@ -154,10 +159,12 @@ ringgas::EngineCase read_engine_case(const std::string& file, const EngineCaseRe
   e.oil_viscosity_Pa_s = optional_value(oil, "viscosity_mPa_s", e.oil_viscosity_Pa_s * 1e3, 1e-3);
   oil.reject_unknown();
   TableReader cyc = root.table("cycle", false);
-  e.cycle.convergence_tolerance = optional_value(cyc, "convergence_tolerance", e.cycle.convergence_tolerance);
+  e.cycle.convergence_tolerance =
+      optional_value(cyc, "convergence_tolerance", e.cycle.convergence_tolerance);
   e.cycle.max_cycles = static_cast<int>(optional_value(cyc, "max_cycles", e.cycle.max_cycles));
   e.cycle.output_step_deg = optional_value(cyc, "output_step_deg", e.cycle.output_step_deg);
-  e.cycle.relative_tolerance = optional_value(cyc, "relative_tolerance", e.cycle.relative_tolerance);
+  e.cycle.relative_tolerance =
+      optional_value(cyc, "relative_tolerance", e.cycle.relative_tolerance);
   e.cycle.max_step_deg = optional_value(cyc, "max_step_deg", e.cycle.max_step_deg);
   cyc.reject_unknown();
   TableReader ch = root.table("chamber", true);
@@ -166,7 +173,8 @@ ringgas::EngineCase read_engine_case(const std::string& file, const EngineCaseRe
   ch.reject_unknown();
 
   const toml::node* rings = doc.get("rings");
-  if (!rings || !rings->is_array_of_tables()) root.fail("rings", "missing: the ring pack as [[rings]] tables (1 to 3)");
+  if (!rings || !rings->is_array_of_tables())
+    root.fail("rings", "missing: the ring pack as [[rings]] tables (1 to 3)");
   root.mark_read("rings");
   const toml::array& arr = *rings->as_array();
   for (std::size_t k = 0; k < arr.size(); ++k) {

@@ -18,8 +18,8 @@ std::string trim(const std::string& s) {
 ringgas::PressureTrace read_pressure_trace_csv(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file + ": cannot open the pressure trace (chamber.trace_file)");
-  static const std::map<std::string, double> units = {{"Pa", 1.0},     {"kPa", 1e3},      {"MPa", 1e6},
-                                                      {"bar", 1e5},    {"psi", 6894.757}, {"atm", 101325.0}};
+  static const std::map<std::string, double> units = {
+      {"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"bar", 1e5}, {"psi", 6894.757}, {"atm", 101325.0}};
   std::string line;
   int n = 0;
   double scale = 0.0;
@@ -30,16 +30,18 @@ ringgas::PressureTrace read_pressure_trace_csv(const std::string& file) {
     if (l.empty()) continue;
     const auto comma = l.find(',');
     if (comma == std::string::npos)
-      throw std::runtime_error(file + ":" + std::to_string(n) + ": expected two comma-separated columns");
+      throw std::runtime_error(file + ":" + std::to_string(n) +
+                               ": expected two comma-separated columns");
     const std::string a = trim(l.substr(0, comma)), b = trim(l.substr(comma + 1));
     if (scale == 0.0) {
       if (a != "crank_angle_deg" || b.rfind("pressure_", 0) != 0)
         throw std::runtime_error(file + ":" + std::to_string(n) +
-                                 ": the header must be `crank_angle_deg,pressure_<unit>` (unit: Pa, kPa, MPa, bar, psi, atm)");
+                                 ": the header must be `crank_angle_deg,pressure_<unit>` (unit: "
+                                 "Pa, kPa, MPa, bar, psi, atm)");
       const auto u = units.find(b.substr(9));
       if (u == units.end())
-        throw std::runtime_error(file + ":" + std::to_string(n) + ": unknown pressure unit `" + b.substr(9) +
-                                 "` (allowed: Pa, kPa, MPa, bar, psi, atm)");
+        throw std::runtime_error(file + ":" + std::to_string(n) + ": unknown pressure unit `" +
+                                 b.substr(9) + "` (allowed: Pa, kPa, MPa, bar, psi, atm)");
       scale = u->second;
       continue;
     }

@@ -1,11 +1,13 @@
 #include "app/progress_bar.hpp"
 
-#include <cstdio>
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace ringtwist::app {
 
-ProgressBar::ProgressBar(std::string label) : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO) != 0) {}
+ProgressBar::ProgressBar(std::string label)
+    : label_(std::move(label)), enabled_(::isatty(STDERR_FILENO) != 0) {}
 
 ProgressBar::~ProgressBar() {
   if (enabled_ && last_percent_ >= 0) std::fprintf(stderr, "\n");
@@ -19,7 +21,8 @@ void ProgressBar::update(int done, int total) {
   last_percent_ = percent;
   const int width = 40, filled = width * done / total;
   std::fprintf(stderr, "\r%s [%.*s%*s] %3d%% (%d/%d)", label_.c_str(), filled,
-               "########################################", width - filled, "", percent, done, total);
+               "########################################", width - filled, "", percent, done,
+               total);
   std::fflush(stderr);
 }
 

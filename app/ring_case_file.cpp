@@ -22,7 +22,9 @@ void read_section(TableReader& ring, mesh::RingCase& c) {
   c.end_gap_m = ring.number("end_gap_mm", ">= 0") * kMm;
   if (ring.has("polygon")) {
     for (const char* other : {"face", "inner", "radial_width_mm", "height_mm"})
-      if (ring.has(other)) ring.fail(other, "not allowed together with [ring.polygon] (the polygon defines the shape)");
+      if (ring.has(other))
+        ring.fail(other,
+                  "not allowed together with [ring.polygon] (the polygon defines the shape)");
     TableReader poly = ring.table("polygon", true);
     mesh::PolygonSection& p = c.section.polygon;
     const std::vector<std::vector<double>> pts = poly.number_pairs("points_mm");
@@ -41,7 +43,10 @@ void read_section(TableReader& ring, mesh::RingCase& c) {
     p.liner_contact = mesh::Point2(lc[0] * kMm, lc[1] * kMm);
     poly.reject_unknown();
     double rmax = 0, zmax = 0;
-    for (const mesh::Point2& q : p.vertices) { rmax = std::max(rmax, q.x()); zmax = std::max(zmax, q.y()); }
+    for (const mesh::Point2& q : p.vertices) {
+      rmax = std::max(rmax, q.x());
+      zmax = std::max(zmax, q.y());
+    }
     c.section.radial_width_m = rmax;
     c.section.height_m = zmax;
     ring.reject_unknown();
@@ -50,25 +55,31 @@ void read_section(TableReader& ring, mesh::RingCase& c) {
   c.section.radial_width_m = positive(ring, "radial_width_mm", kMm);
   c.section.height_m = positive(ring, "height_mm", kMm);
   TableReader face = ring.table("face", false);
-  const std::string shape = face.has("shape") ? face.string("shape", {"flat", "taper", "barrel"}) : "flat";
+  const std::string shape =
+      face.has("shape") ? face.string("shape", {"flat", "taper", "barrel"}) : "flat";
   if (shape == "taper") {
     c.section.face.shape = mesh::FaceShape::Taper;
     c.section.face.taper_angle_rad = positive(face, "taper_angle_deg", kDeg);
   } else if (shape == "barrel") {
     c.section.face.shape = mesh::FaceShape::Barrel;
     c.section.face.barrel_drop_m = positive(face, "barrel_drop_mm", kMm);
-    if (auto a = face.optional_number("barrel_apex_height_mm")) c.section.face.barrel_apex_height_m = *a * kMm;
+    if (auto a = face.optional_number("barrel_apex_height_mm"))
+      c.section.face.barrel_apex_height_m = *a * kMm;
     if (auto s = face.optional_number("barrel_segments")) {
-      if (*s < 4 || *s > 256 || std::floor(*s) != *s) face.fail("barrel_segments", "must be an integer in [4, 256]");
+      if (*s < 4 || *s > 256 || std::floor(*s) != *s)
+        face.fail("barrel_segments", "must be an integer in [4, 256]");
       c.section.face.barrel_segments = static_cast<int>(*s);
     }
   }
   face.reject_unknown();
   TableReader inner = ring.table("inner", false);
-  const std::string feature = inner.has("feature") ? inner.string("feature", {"none", "bevel", "step"}) : "none";
+  const std::string feature =
+      inner.has("feature") ? inner.string("feature", {"none", "bevel", "step"}) : "none";
   if (feature != "none") {
-    c.section.inner.kind = feature == "bevel" ? mesh::InnerFeatureKind::Bevel : mesh::InnerFeatureKind::Step;
-    c.section.inner.side = inner.string("side", {"top", "bottom"}) == "top" ? mesh::Side::Top : mesh::Side::Bottom;
+    c.section.inner.kind =
+        feature == "bevel" ? mesh::InnerFeatureKind::Bevel : mesh::InnerFeatureKind::Step;
+    c.section.inner.side =
+        inner.string("side", {"top", "bottom"}) == "top" ? mesh::Side::Top : mesh::Side::Bottom;
     c.section.inner.width_m = positive(inner, "width_mm", kMm);
     c.section.inner.depth_m = positive(inner, "depth_mm", kMm);
   }
@@ -76,22 +87,27 @@ void read_section(TableReader& ring, mesh::RingCase& c) {
   ring.reject_unknown();
 }
 
-std::vector<double> read_grid(TableReader& areas, const std::string& key, const std::vector<double>& fallback) {
+std::vector<double> read_grid(TableReader& areas, const std::string& key,
+                              const std::vector<double>& fallback) {
   if (!areas.has(key)) return fallback;
   if (!areas.is_table(key)) return *areas.optional_number_array(key);
   TableReader g = areas.table(key, true);
-  const double lo = g.number("min", "a number below max"), hi = g.number("max", "a number above min");
+  const double lo = g.number("min", "a number below max"),
+               hi = g.number("max", "a number above min");
   const double n = g.number("points", "an integer >= 2");
-  if (n < 2 || n > 1001 || std::floor(n) != n) g.fail("points", "must be an integer in [2, 1001], got " + std::to_string(n));
+  if (n < 2 || n > 1001 || std::floor(n) != n)
+    g.fail("points", "must be an integer in [2, 1001], got " + std::to_string(n));
   if (!(hi > lo)) g.fail("max", "must be greater than min");
   g.reject_unknown();
   std::vector<double> v(static_cast<std::size_t>(n));
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = lo + (hi - lo) * static_cast<double>(i) / (n - 1);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    v[i] = lo + (hi - lo) * static_cast<double>(i) / (n - 1);
   return v;
 }
 }  // namespace
 
-mesh::RingCase read_ring_case_tables(TableReader& root, const toml::table& doc, const std::string& file) {
+mesh::RingCase read_ring_case_tables(TableReader& root, const toml::table& doc,
+                                     const std::string& file) {
   mesh::RingCase c;
   TableReader ring = root.table("ring", true);
   read_section(ring, c);
@@ -109,8 +125,10 @@ mesh::RingCase read_ring_case_tables(TableReader& root, const toml::table& doc, 
   TableReader groove = root.table("groove", true);
   c.groove.height_m = positive(groove, "height_mm", kMm);
   c.groove.root_diameter_m = positive(groove, "root_diameter_mm", kMm);
-  if (auto t = groove.optional_number("upper_flank_tilt_deg")) c.groove.upper_flank_tilt_rad = *t * kDeg;
-  if (auto t = groove.optional_number("lower_flank_tilt_deg")) c.groove.lower_flank_tilt_rad = *t * kDeg;
+  if (auto t = groove.optional_number("upper_flank_tilt_deg"))
+    c.groove.upper_flank_tilt_rad = *t * kDeg;
+  if (auto t = groove.optional_number("lower_flank_tilt_deg"))
+    c.groove.lower_flank_tilt_rad = *t * kDeg;
   groove.reject_unknown();
   TableReader model = root.table("model", false);
   mesh::RingModelOptions& o = c.model;
@@ -120,12 +138,16 @@ mesh::RingCase read_ring_case_tables(TableReader& root, const toml::table& doc, 
   }
   if (auto v = model.optional_number("gap_grading")) o.gap_grading = *v;
   if (auto v = model.optional_string("tie")) {
-    if (*v == "exact") o.tie = fea::TieMethod::ExactConstraint;
-    else if (*v == "stiff_beam") o.tie = fea::TieMethod::StiffBeam;
-    else model.fail("tie", "\"" + *v + "\" is not one of \"exact\", \"stiff_beam\"");
+    if (*v == "exact")
+      o.tie = fea::TieMethod::ExactConstraint;
+    else if (*v == "stiff_beam")
+      o.tie = fea::TieMethod::StiffBeam;
+    else
+      model.fail("tie", "\"" + *v + "\" is not one of \"exact\", \"stiff_beam\"");
   }
   if (auto v = model.optional_number("tie_stiffness_factor")) o.tie_stiffness_factor = *v;
-  if (auto v = model.optional_number("contact_stiffness_N_per_m2")) o.contact_stiffness_N_per_m2 = *v;
+  if (auto v = model.optional_number("contact_stiffness_N_per_m2"))
+    o.contact_stiffness_N_per_m2 = *v;
   if (auto v = model.optional_bool("installation_bending")) o.installation_bending = *v;
   if (auto v = model.optional_number("soft_support_force_N")) o.soft_support_force_N = *v;
   model.reject_unknown();
@@ -137,7 +159,8 @@ mesh::RingCase read_ring_case_tables(TableReader& root, const toml::table& doc, 
   }
   TableReader areas = root.table("areas", false);
   c.axial_force_grid_N = read_grid(areas, "axial_force_N", defaults.axial_force_grid_N);
-  c.twisting_moment_grid_Nm = read_grid(areas, "twisting_moment_Nm", defaults.twisting_moment_grid_Nm);
+  c.twisting_moment_grid_Nm =
+      read_grid(areas, "twisting_moment_Nm", defaults.twisting_moment_grid_Nm);
   areas.reject_unknown();
   try {
     mesh::validate(c);

@@ -16,6 +16,7 @@ mesh::RingCase read_ring_case(const std::string& file);
 /// Reads the ring-case tables ([ring], [material], [tension], [bore], [groove], [model],
 /// [areas]) from `root` (also used by engine cases that embed a ring), validates, and maps
 /// a mesh::CaseError to the line of its field.
-mesh::RingCase read_ring_case_tables(TableReader& root, const toml::table& doc, const std::string& file);
+mesh::RingCase read_ring_case_tables(TableReader& root, const toml::table& doc,
+                                     const std::string& file);
 
 }  // namespace ringtwist::app

@@ -8,8 +8,8 @@
 #include "app/area_matrix_io.hpp"
 #include "app/atomic_write.hpp"
 #include "app/progress_bar.hpp"
-#include "app/ring_position_io.hpp"
 #include "app/ring_case_file.hpp"
+#include "app/ring_position_io.hpp"
 #include "mesh/area_matrix.hpp"
 #include "mesh/ring_model.hpp"
 #include "viz/area_surface.hpp"
@@ -19,33 +19,45 @@
 
 namespace ringtwist::app {
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 void add_ring_commands(CLI::App& app, AreasOptions& a, PositionOptions& p, int& exit_code) {
   CLI::App* areas = app.add_subcommand(
-      "areas", std::string("Compute the gas-flow area matrices (area above / below the ring over axial force x "
-                           "twisting moment) of a ring case; writes DIR/areas.json and DIR/areas.csv. ") + kSignNote);
-  areas->add_option("case", a.case_file, "Ring case file (TOML)")->required()->check(CLI::ExistingFile);
+      "areas",
+      std::string(
+          "Compute the gas-flow area matrices (area above / below the ring over axial force x "
+          "twisting moment) of a ring case; writes DIR/areas.json and DIR/areas.csv. ") +
+          kSignNote);
+  areas->add_option("case", a.case_file, "Ring case file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   areas->add_option("--out", a.out_dir, "Output directory")->capture_default_str();
-  areas->add_option("--threads", a.threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 256));
-  areas->add_flag("--png", a.png, "Also draw the matrices as surfaces: DIR/areas_above.png, DIR/areas_below.png");
-  areas->add_flag("--vtk", a.vtk, "Also write the matrices as a VTK structured grid: DIR/areas.vts");
+  areas->add_option("--threads", a.threads, "Worker threads (0: all cores)")
+      ->check(CLI::Range(0, 256));
+  areas->add_flag("--png", a.png,
+                  "Also draw the matrices as surfaces: DIR/areas_above.png, DIR/areas_below.png");
+  areas->add_flag("--vtk", a.vtk,
+                  "Also write the matrices as a VTK structured grid: DIR/areas.vts");
   add_size_option(areas, a.size);
   areas->callback([&a, &exit_code] { exit_code = run_areas(a); });
 
   CLI::App* pos = app.add_subcommand(
-      "position", std::string("Solve the ring in its groove for one load pair and print its position per "
-                              "section. ") + kSignNote);
-  pos->add_option("case", p.case_file, "Ring case file (TOML)")->required()->check(CLI::ExistingFile);
+      "position",
+      std::string("Solve the ring in its groove for one load pair and print its position per "
+                  "section. ") +
+          kSignNote);
+  pos->add_option("case", p.case_file, "Ring case file (TOML)")
+      ->required()
+      ->check(CLI::ExistingFile);
   pos->add_option("--force", p.force_N, "Total axial force on the ring [N]")->required();
   pos->add_option("--moment", p.moment_Nm, "Total twisting moment on the ring [N m]")->required();
   pos->add_option("--json", p.json_path, "Also write the position as JSON to this file");
-  pos->add_option("--png", p.png_dir, "Draw the ring in its groove (DIR/groove.png) and the whole ring coloured by "
-                                      "twist (DIR/ring_3d.png)");
-  pos->add_option("--vtk", p.vtk_path, "Write the FE ring (nodes, beams, section outlines; displacement, twist, "
-                                       "contact) as a .vtu file");
+  pos->add_option("--png", p.png_dir,
+                  "Draw the ring in its groove (DIR/groove.png) and the whole ring coloured by "
+                  "twist (DIR/ring_3d.png)");
+  pos->add_option("--vtk", p.vtk_path,
+                  "Write the FE ring (nodes, beams, section outlines; displacement, twist, "
+                  "contact) as a .vtu file");
   add_size_option(pos, p.size);
   pos->callback([&p, &exit_code] { exit_code = run_position(p); });
 }
@@ -54,9 +66,10 @@ int run_areas(const AreasOptions& o) {
   const mesh::RingCase c = read_ring_case(o.case_file);
   ProgressBar bar("areas");
   const auto t0 = std::chrono::steady_clock::now();
-  const mesh::AreaMatrices a =
-      mesh::compute_area_matrices(c, o.threads, [&bar](int done, int total) { bar.update(done, total); });
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const mesh::AreaMatrices a = mesh::compute_area_matrices(
+      c, o.threads, [&bar](int done, int total) { bar.update(done, total); });
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::filesystem::path dir(o.out_dir);
   const std::string json = area_matrices_json(a, c), csv = area_matrices_csv(a);
   write_file_atomically(dir / "areas.json", json);
@@ -66,15 +79,18 @@ int run_areas(const AreasOptions& o) {
     so.width = o.size.width;
     so.height = o.size.height;
     so.title = c.name + ": gas-flow area above the ring";
-    viz::write_png(viz::render_area_surface(a, viz::Flank::Above, so), (dir / "areas_above.png").string());
+    viz::write_png(viz::render_area_surface(a, viz::Flank::Above, so),
+                   (dir / "areas_above.png").string());
     so.title = c.name + ": gas-flow area below the ring";
-    viz::write_png(viz::render_area_surface(a, viz::Flank::Below, so), (dir / "areas_below.png").string());
+    viz::write_png(viz::render_area_surface(a, viz::Flank::Below, so),
+                   (dir / "areas_below.png").string());
   }
   if (o.vtk) viz::write_area_matrices_vts(a, (dir / "areas.vts").string());
   std::printf("%s: %zu x %zu load cases in %.2f s (%ld contact iterations)\n", c.name.c_str(),
               a.axial_force_N.size(), a.twisting_moment_Nm.size(), seconds, a.contact_iterations);
   std::printf("side clearance %.4g mm, throat circumference %.6g mm, mean static twist %.4g mrad\n",
-              a.side_clearance_m * 1e3, a.throat_circumference_m * 1e3, a.static_twist_mean_rad * 1e3);
+              a.side_clearance_m * 1e3, a.throat_circumference_m * 1e3,
+              a.static_twist_mean_rad * 1e3);
   std::printf("wrote %s and %s\n", (dir / "areas.json").c_str(), (dir / "areas.csv").c_str());
   return 0;
 }
@@ -83,16 +99,19 @@ int run_position(const PositionOptions& o) {
   const mesh::RingCase c = read_ring_case(o.case_file);
   mesh::RingModel model(c);
   const mesh::RingPosition p = model.solve(o.force_N, o.moment_Nm);
-  std::printf("%s: F = %.6g N, M = %.6g N m\n", c.name.c_str(), p.axial_force_N, p.twisting_moment_Nm);
-  std::printf("area above %.6e m^2, area below %.6e m^2, %d contact iterations, %d corner contacts%s\n",
-              p.area_above_m2, p.area_below_m2, p.contact_iterations, p.flank_contacts,
-              p.floating ? " (floating: the ring stays at its inserted position)" : "");
-  std::printf("%10s %12s %14s %14s %16s %16s %18s %18s\n", "theta_rad", "twist_rad", "centroid_dr_m",
-              "centroid_dz_m", "gap_outer_top_m", "gap_inner_top_m", "gap_outer_bottom_m", "gap_inner_bottom_m");
+  std::printf("%s: F = %.6g N, M = %.6g N m\n", c.name.c_str(), p.axial_force_N,
+              p.twisting_moment_Nm);
+  std::printf(
+      "area above %.6e m^2, area below %.6e m^2, %d contact iterations, %d corner contacts%s\n",
+      p.area_above_m2, p.area_below_m2, p.contact_iterations, p.flank_contacts,
+      p.floating ? " (floating: the ring stays at its inserted position)" : "");
+  std::printf("%10s %12s %14s %14s %16s %16s %18s %18s\n", "theta_rad", "twist_rad",
+              "centroid_dr_m", "centroid_dz_m", "gap_outer_top_m", "gap_inner_top_m",
+              "gap_outer_bottom_m", "gap_inner_bottom_m");
   for (const mesh::SectionPosition& s : p.sections)
-    std::printf("%10.5f %12.5e %14.5e %14.5e %16.5e %16.5e %18.5e %18.5e\n", s.theta_rad, s.twist_rad,
-                s.centroid_dr_m, s.centroid_dz_m, s.gap_outer_top_m, s.gap_inner_top_m, s.gap_outer_bottom_m,
-                s.gap_inner_bottom_m);
+    std::printf("%10.5f %12.5e %14.5e %14.5e %16.5e %16.5e %18.5e %18.5e\n", s.theta_rad,
+                s.twist_rad, s.centroid_dr_m, s.centroid_dz_m, s.gap_outer_top_m, s.gap_inner_top_m,
+                s.gap_outer_bottom_m, s.gap_inner_bottom_m);
   if (!o.json_path.empty()) write_file_atomically(o.json_path, position_json(p).dump(1) + "\n");
   if (!o.png_dir.empty()) {
     const viz::SnapshotRing ring = viz::snapshot_ring(model, p);

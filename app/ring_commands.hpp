@@ -27,7 +27,8 @@ struct PositionOptions {
   PictureSize size;
 };
 
-void add_ring_commands(CLI::App& app, AreasOptions& areas, PositionOptions& position, int& exit_code);
+void add_ring_commands(CLI::App& app, AreasOptions& areas, PositionOptions& position,
+                       int& exit_code);
 
 int run_areas(const AreasOptions& o);
 int run_position(const PositionOptions& o);

@@ -14,10 +14,15 @@ nlohmann::json position_json(const mesh::RingPosition& p) {
   j["max_penetration_m"] = p.max_penetration_m;
   nlohmann::json s = nlohmann::json::array();
   for (const mesh::SectionPosition& x : p.sections)
-    s.push_back({{"theta_rad", x.theta_rad}, {"twist_rad", x.twist_rad}, {"centroid_dr_m", x.centroid_dr_m},
-                 {"centroid_dz_m", x.centroid_dz_m}, {"gap_outer_top_m", x.gap_outer_top_m},
-                 {"gap_inner_top_m", x.gap_inner_top_m}, {"gap_outer_bottom_m", x.gap_outer_bottom_m},
-                 {"gap_inner_bottom_m", x.gap_inner_bottom_m}, {"liner_force_N", x.liner_force_N}});
+    s.push_back({{"theta_rad", x.theta_rad},
+                 {"twist_rad", x.twist_rad},
+                 {"centroid_dr_m", x.centroid_dr_m},
+                 {"centroid_dz_m", x.centroid_dz_m},
+                 {"gap_outer_top_m", x.gap_outer_top_m},
+                 {"gap_inner_top_m", x.gap_inner_top_m},
+                 {"gap_outer_bottom_m", x.gap_outer_bottom_m},
+                 {"gap_inner_bottom_m", x.gap_inner_bottom_m},
+                 {"liner_force_N", x.liner_force_N}});
   j["sections"] = s;
   j["conventions"] = kSignNote;
   return j;

@@ -8,13 +8,17 @@ namespace ringtwist::app {
 TableReader::TableReader(const toml::table* table, std::string file, std::string path)
     : table_(table), file_(std::move(file)), path_(std::move(path)) {}
 
-std::string TableReader::field(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+std::string TableReader::field(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
 
 std::string TableReader::where(const std::string& key) const {
   int line = 0;
   if (table_) {
-    if (const toml::node* n = table_->get(key)) line = static_cast<int>(n->source().begin.line);
-    else line = static_cast<int>(table_->source().begin.line);
+    if (const toml::node* n = table_->get(key))
+      line = static_cast<int>(n->source().begin.line);
+    else
+      line = static_cast<int>(table_->source().begin.line);
   }
   return file_ + ":" + std::to_string(line) + ": " + field(key);
 }
@@ -23,7 +27,9 @@ void TableReader::fail(const std::string& key, const std::string& message) const
   throw CaseFileError(where(key) + ": " + message);
 }
 
-bool TableReader::has(const std::string& key) const { return table_ && table_->contains(key); }
+bool TableReader::has(const std::string& key) const {
+  return table_ && table_->contains(key);
+}
 
 bool TableReader::is_table(const std::string& key) const {
   const toml::node* n = table_ ? table_->get(key) : nullptr;
@@ -45,7 +51,8 @@ std::optional<double> TableReader::optional_number(const std::string& key) {
   const toml::node* n = node(key);
   if (!n) return std::nullopt;
   if (!n->is_number()) fail(key, "must be a number");
-  const double v = n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
+  const double v =
+      n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
   if (!std::isfinite(v)) fail(key, "must be finite");
   return v;
 }
@@ -81,7 +88,8 @@ std::optional<std::vector<double>> TableReader::optional_number_array(const std:
   std::vector<double> out;
   for (const toml::node& e : *n->as_array()) {
     if (!e.is_number()) fail(key, "must be an array of numbers");
-    out.push_back(e.is_integer() ? static_cast<double>(e.as_integer()->get()) : e.as_floating_point()->get());
+    out.push_back(e.is_integer() ? static_cast<double>(e.as_integer()->get())
+                                 : e.as_floating_point()->get());
   }
   return out;
 }
@@ -103,7 +111,8 @@ std::vector<std::vector<double>> TableReader::number_pairs(const std::string& ke
     std::vector<double> pair;
     for (const toml::node& x : *e.as_array()) {
       if (!x.is_number()) fail(key, "every entry must be a pair of numbers");
-      pair.push_back(x.is_integer() ? static_cast<double>(x.as_integer()->get()) : x.as_floating_point()->get());
+      pair.push_back(x.is_integer() ? static_cast<double>(x.as_integer()->get())
+                                    : x.as_floating_point()->get());
     }
     out.push_back(pair);
   }
@@ -138,8 +147,8 @@ toml::table parse_toml_file(const std::string& file) {
     return toml::parse_file(file);
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
-    s << file << ":" << e.source().begin.line << ":" << e.source().begin.column << ": TOML syntax error: "
-      << e.description();
+    s << file << ":" << e.source().begin.line << ":" << e.source().begin.column
+      << ": TOML syntax error: " << e.description();
     throw CaseFileError(s.str());
   }
 }

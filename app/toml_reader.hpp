@@ -2,11 +2,12 @@
 // Strict reading of TOML case files: every field read through a TableReader is recorded, so
 // that a field nobody asked for is reported as unknown; every error names the file, the line,
 // the dotted field and what is allowed.
+#include <toml++/toml.h>
+
 #include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
-#include <toml++/toml.h>
 #include <vector>
 
 namespace ringtwist::app {

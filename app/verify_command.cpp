@@ -10,9 +10,10 @@
 namespace ringtwist::app {
 
 void add_verify_command(CLI::App& app, VerifyOptions& options, int& exit_code) {
-  CLI::App* cmd = app.add_subcommand(
-      "verify", "Run the FE solver on beam and ring problems with closed-form answers "
-                "(SPEC 6.1-6.5) and print FE value, theory and relative error");
+  CLI::App* cmd =
+      app.add_subcommand("verify",
+                         "Run the FE solver on beam and ring problems with closed-form answers "
+                         "(SPEC 6.1-6.5) and print FE value, theory and relative error");
   cmd->add_option("--json", options.json_path, "Also write the table as JSON to this file");
   cmd->callback([&options, &exit_code] { exit_code = run_verify(options); });
 }
@@ -28,9 +29,14 @@ int run_verify(const VerifyOptions& options) {
     std::printf("%-58s %-44s %14.7e %14.7e %10.2e %10.2e %s\n", c.name.c_str(), c.quantity.c_str(),
                 c.fe, c.theory, c.rel_error, c.tolerance, c.pass ? "yes" : "NO");
     failed += c.pass ? 0 : 1;
-    j["cases"].push_back({{"name", c.name}, {"quantity", c.quantity}, {"fe", c.fe},
-                          {"theory", c.theory}, {"rel_error", c.rel_error},
-                          {"tolerance", c.tolerance}, {"pass", c.pass}, {"reference", c.reference}});
+    j["cases"].push_back({{"name", c.name},
+                          {"quantity", c.quantity},
+                          {"fe", c.fe},
+                          {"theory", c.theory},
+                          {"rel_error", c.rel_error},
+                          {"tolerance", c.tolerance},
+                          {"pass", c.pass},
+                          {"reference", c.reference}});
   }
   std::printf("%zu cases, %d failed\n", cases.size(), failed);
   if (!options.json_path.empty()) write_file_atomically(options.json_path, j.dump(2) + "\n");

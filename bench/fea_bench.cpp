@@ -49,7 +49,9 @@ Model lattice(int nx, int ny, int nz) {
 }
 
 // {5k, 50k} DOF lattices.
-Model lattice_for(int size) { return size == 0 ? lattice(9, 9, 10) : lattice(20, 20, 21); }
+Model lattice_for(int size) {
+  return size == 0 ? lattice(9, 9, 10) : lattice(20, 20, 21);
+}
 
 void BM_AssembleFactorSolve(benchmark::State& st) {
   const Model m = lattice_for(static_cast<int>(st.range(0)));
@@ -57,13 +59,15 @@ void BM_AssembleFactorSolve(benchmark::State& st) {
   o.factor_kind = st.range(1) ? CholmodFactor::Kind::Auto : CholmodFactor::Kind::Simplicial;
   std::vector<char> all_closed(m.springs().size(), 1);
   for (auto _ : st) {
-    StaticSolver solver(m, o);  // assembly + symbolic analysis
+    StaticSolver solver(m, o);                                // assembly + symbolic analysis
     Solution s = solver.solve(m.load_vector(), &all_closed);  // factorisation(s) + solve(s)
     benchmark::DoNotOptimize(s.displacement.data());
   }
   st.counters["dof"] = m.dof_count();
 }
-BENCHMARK(BM_AssembleFactorSolve)->ArgsProduct({{0, 1}, {0, 1}})->ArgNames({"50k", "auto"})
+BENCHMARK(BM_AssembleFactorSolve)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"50k", "auto"})
     ->Unit(benchmark::kMillisecond);
 
 // Low-level: a factor of K + sum of all spring terms, then a change of `r` springs
@@ -83,7 +87,8 @@ SpringSystem spring_system(const Model& m, int r) {
   for (std::size_t i = 0; i < m.springs().size(); ++i) {
     const int d = dofs.reduced_index(6 * m.springs()[i].node + 2);
     all.emplace_back(d, d, m.springs()[i].stiffness_N_per_m);
-    if (static_cast<int>(i) < r) ch.emplace_back(d, static_cast<int>(i), std::sqrt(m.springs()[i].stiffness_N_per_m));
+    if (static_cast<int>(i) < r)
+      ch.emplace_back(d, static_cast<int>(i), std::sqrt(m.springs()[i].stiffness_N_per_m));
   }
   S.setFromTriplets(all.begin(), all.end());
   C.setFromTriplets(ch.begin(), ch.end());
@@ -114,7 +119,9 @@ void BM_ResolveByRankUpdate(benchmark::State& st) {
     benchmark::DoNotOptimize(x.data());
   }
 }
-BENCHMARK(BM_ResolveByRankUpdate)->ArgsProduct({{0, 1}, {1, 20}})->ArgNames({"50k", "springs"})
+BENCHMARK(BM_ResolveByRankUpdate)
+    ->ArgsProduct({{0, 1}, {1, 20}})
+    ->ArgNames({"50k", "springs"})
     ->Unit(benchmark::kMillisecond);
 
 void BM_ResolveByRefactorisation(benchmark::State& st) {
@@ -130,8 +137,10 @@ void BM_ResolveByRefactorisation(benchmark::State& st) {
     benchmark::DoNotOptimize(x.data());
   }
 }
-BENCHMARK(BM_ResolveByRefactorisation)->ArgsProduct({{0, 1}, {1, 20}, {0, 1}})
-    ->ArgNames({"50k", "springs", "supernodal"})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ResolveByRefactorisation)
+    ->ArgsProduct({{0, 1}, {1, 20}, {0, 1}})
+    ->ArgNames({"50k", "springs", "supernodal"})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -19,7 +19,8 @@ mesh::RingCase shipped(const char* name) {
 }
 
 void BM_AreaMatrix41x41(benchmark::State& st) {
-  const mesh::RingCase c = shipped(st.range(0) ? "second_ring_taper_bevel.toml" : "top_ring_barrel.toml");
+  const mesh::RingCase c =
+      shipped(st.range(0) ? "second_ring_taper_bevel.toml" : "top_ring_barrel.toml");
   long iterations = 0;
   for (auto _ : st) {
     const mesh::AreaMatrices a = mesh::compute_area_matrices(c, static_cast<int>(st.range(1)));
@@ -28,8 +29,11 @@ void BM_AreaMatrix41x41(benchmark::State& st) {
   }
   st.counters["contact_iterations"] = static_cast<double>(iterations);
 }
-BENCHMARK(BM_AreaMatrix41x41)->ArgsProduct({{0, 1}, {1, 2}})->ArgNames({"second", "threads"})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AreaMatrix41x41)
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->ArgNames({"second", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_ModelSetUpAndInsertion(benchmark::State& st) {
   const mesh::RingCase c = shipped("second_ring_taper_bevel.toml");

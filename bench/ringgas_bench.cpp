@@ -31,7 +31,11 @@ void BM_ConvergedOperatingPoint(benchmark::State& st) {
   }
   st.counters["cycles"] = cycles;
 }
-BENCHMARK(BM_ConvergedOperatingPoint)->Arg(1)->Arg(0)->ArgName("twist")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ConvergedOperatingPoint)
+    ->Arg(1)
+    ->Arg(0)
+    ->ArgName("twist")
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

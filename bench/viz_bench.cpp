@@ -15,8 +15,10 @@ namespace {
 using namespace ringtwist;
 
 struct Rings {
-  mesh::RingModel top{app::read_ring_case(std::string(RINGTWIST_CASES_DIR) + "/top_ring_barrel.toml")};
-  mesh::RingModel second{app::read_ring_case(std::string(RINGTWIST_CASES_DIR) + "/second_ring_taper_bevel.toml")};
+  mesh::RingModel top{
+      app::read_ring_case(std::string(RINGTWIST_CASES_DIR) + "/top_ring_barrel.toml")};
+  mesh::RingModel second{
+      app::read_ring_case(std::string(RINGTWIST_CASES_DIR) + "/second_ring_taper_bevel.toml")};
   std::vector<viz::SnapshotRing> pack{viz::snapshot_ring(top, top.solve(66.85, 0.1495)),
                                       viz::snapshot_ring(second, second.solve(10.47, 0.2276))};
 };
@@ -28,12 +30,16 @@ Rings& rings() {
 
 void BM_GrooveSnapshotTwoRings(benchmark::State& st) {
   viz::render_groove_snapshot(rings().pack, viz::SnapshotOptions{});  // start-up
-  for (auto _ : st) benchmark::DoNotOptimize(viz::render_groove_snapshot(rings().pack, viz::SnapshotOptions{}).rgb.data());
+  for (auto _ : st)
+    benchmark::DoNotOptimize(
+        viz::render_groove_snapshot(rings().pack, viz::SnapshotOptions{}).rgb.data());
 }
 BENCHMARK(BM_GrooveSnapshotTwoRings)->Unit(benchmark::kMillisecond);
 
 void BM_Ring3dView(benchmark::State& st) {
-  for (auto _ : st) benchmark::DoNotOptimize(viz::render_ring_3d(rings().pack[1], viz::RingViewOptions{}).rgb.data());
+  for (auto _ : st)
+    benchmark::DoNotOptimize(
+        viz::render_ring_3d(rings().pack[1], viz::RingViewOptions{}).rgb.data());
 }
 BENCHMARK(BM_Ring3dView)->Unit(benchmark::kMillisecond);
 

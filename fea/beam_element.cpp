@@ -16,10 +16,22 @@ void add_bending_block(Matrix12& k, int t, int r, double EI, double phi, double 
   const double k_rr = (4.0 + phi) * c / L;
   const double k_rr_far = (2.0 - phi) * c / L;
   const int tj = t + 6, rj = r + 6;
-  k(t, t) = k_tt;     k(tj, tj) = k_tt;     k(t, tj) = -k_tt;     k(tj, t) = -k_tt;
-  k(r, r) = k_rr;     k(rj, rj) = k_rr;     k(r, rj) = k_rr_far;  k(rj, r) = k_rr_far;
-  k(t, r) = k_tr;     k(r, t) = k_tr;       k(t, rj) = k_tr;      k(rj, t) = k_tr;
-  k(tj, r) = -k_tr;   k(r, tj) = -k_tr;     k(tj, rj) = -k_tr;    k(rj, tj) = -k_tr;
+  k(t, t) = k_tt;
+  k(tj, tj) = k_tt;
+  k(t, tj) = -k_tt;
+  k(tj, t) = -k_tt;
+  k(r, r) = k_rr;
+  k(rj, rj) = k_rr;
+  k(r, rj) = k_rr_far;
+  k(rj, r) = k_rr_far;
+  k(t, r) = k_tr;
+  k(r, t) = k_tr;
+  k(t, rj) = k_tr;
+  k(rj, t) = k_tr;
+  k(tj, r) = -k_tr;
+  k(r, tj) = -k_tr;
+  k(tj, rj) = -k_tr;
+  k(rj, tj) = -k_tr;
 }
 }  // namespace
 
@@ -29,9 +41,15 @@ Matrix12 timoshenko_local_stiffness(const SectionProperties& s, const Material& 
   const double G = m.shear_modulus_Pa();
   Matrix12 k = Matrix12::Zero();
   const double ea = E * s.area_m2 / L;
-  k(0, 0) = ea; k(6, 6) = ea; k(0, 6) = -ea; k(6, 0) = -ea;
+  k(0, 0) = ea;
+  k(6, 6) = ea;
+  k(0, 6) = -ea;
+  k(6, 0) = -ea;
   const double gj = G * s.J_m4 / L;
-  k(3, 3) = gj; k(9, 9) = gj; k(3, 9) = -gj; k(9, 3) = -gj;
+  k(3, 3) = gj;
+  k(9, 9) = gj;
+  k(3, 9) = -gj;
+  k(9, 3) = -gj;
   const double phi_y = 12.0 * E * s.Iz_m4 / (G * s.shear_area_y_m2 * L * L);
   const double phi_z = 12.0 * E * s.Iy_m4 / (G * s.shear_area_z_m2 * L * L);
   add_bending_block(k, 1, 5, E * s.Iz_m4, phi_y, L, +1.0);

@@ -57,12 +57,17 @@ CholmodFactor::~CholmodFactor() = default;
 CholmodFactor::CholmodFactor(CholmodFactor&&) noexcept = default;
 CholmodFactor& CholmodFactor::operator=(CholmodFactor&&) noexcept = default;
 
-bool CholmodFactor::has_factor() const { return impl_ && impl_->L != nullptr; }
+bool CholmodFactor::has_factor() const {
+  return impl_ && impl_->L != nullptr;
+}
 
-bool CholmodFactor::is_supernodal() const { return has_factor() && impl_->L->is_super; }
+bool CholmodFactor::is_supernodal() const {
+  return has_factor() && impl_->L->is_super;
+}
 
 void CholmodFactor::analyze(const Sparse& upper) {
-  if (upper.rows() != upper.cols()) throw SolverError("internal: matrix to factorise is not square");
+  if (upper.rows() != upper.cols())
+    throw SolverError("internal: matrix to factorise is not square");
   if (impl_->L) cholmod_free_factor(&impl_->L, &impl_->common);
   cholmod_sparse A = view(upper, 1);
   impl_->L = cholmod_analyze(&A, &impl_->common);
@@ -102,7 +107,8 @@ Eigen::VectorXd CholmodFactor::solve(const Eigen::VectorXd& b) const {
   B.xtype = CHOLMOD_REAL;
   B.dtype = CHOLMOD_DOUBLE;
   cholmod_dense* X = cholmod_solve(CHOLMOD_A, impl_->L, &B, &impl_->common);
-  if (!X) throw SolverError("CHOLMOD solve failed (status " + std::to_string(impl_->common.status) + ")");
+  if (!X)
+    throw SolverError("CHOLMOD solve failed (status " + std::to_string(impl_->common.status) + ")");
   Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(X->x), n_);
   cholmod_free_dense(&X, &impl_->common);
   return x;
@@ -118,7 +124,8 @@ bool CholmodFactor::update(const Sparse& C, bool add) {
   std::vector<Eigen::Triplet<double, int>> trip;
   trip.reserve(static_cast<size_t>(C.nonZeros()));
   for (int j = 0; j < C.outerSize(); ++j)
-    for (Sparse::InnerIterator it(C, j); it; ++it) trip.emplace_back(inverse[it.row()], j, it.value());
+    for (Sparse::InnerIterator it(C, j); it; ++it)
+      trip.emplace_back(inverse[it.row()], j, it.value());
   Sparse Cp(n_, C.cols());
   Cp.setFromTriplets(trip.begin(), trip.end());
   Cp.makeCompressed();

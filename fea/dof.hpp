@@ -17,7 +17,9 @@ inline constexpr std::array<Dof, 6> kAllDofs = {Dof::Ux, Dof::Uy, Dof::Uz,
                                                 Dof::Rx, Dof::Ry, Dof::Rz};
 
 /// Global DOF index of (node, dof).
-inline constexpr int global_dof(int node, Dof d) { return kDofsPerNode * node + static_cast<int>(d); }
+inline constexpr int global_dof(int node, Dof d) {
+  return kDofsPerNode * node + static_cast<int>(d);
+}
 
 /// "ux", "uy", "uz", "rx", "ry", "rz".
 std::string dof_name(Dof d);

@@ -10,9 +10,12 @@ namespace ringtwist::fea {
 Eigen::Matrix<double, 6, 6> rigid_link_matrix(const Eigen::Vector3d& r) {
   Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Identity();
   // u_s = u_m + theta_m x r = u_m - [r]x theta_m
-  A(0, 4) = r.z();  A(0, 5) = -r.y();
-  A(1, 3) = -r.z(); A(1, 5) = r.x();
-  A(2, 3) = r.y();  A(2, 4) = -r.x();
+  A(0, 4) = r.z();
+  A(0, 5) = -r.y();
+  A(1, 3) = -r.z();
+  A(1, 5) = r.x();
+  A(2, 3) = r.y();
+  A(2, 4) = -r.x();
   return A;
 }
 
@@ -68,7 +71,8 @@ DofMap::DofMap(const Model& model) {
 
   // Slave rows: u_s = u_m + theta_m x r, theta_s = theta_m, r = x_s - x_m.
   for (const RigidLink& l : model.rigid_links()) {
-    const Eigen::Matrix<double, 6, 6> A = rigid_link_matrix(model.node(l.slave) - model.node(l.master));
+    const Eigen::Matrix<double, 6, 6> A =
+        rigid_link_matrix(model.node(l.slave) - model.node(l.master));
     for (int i = 0; i < 6; ++i) {
       const int ds = kDofsPerNode * l.slave + i;
       for (int j = 0; j < 6; ++j) {

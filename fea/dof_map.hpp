@@ -37,7 +37,9 @@ class DofMap {
   /// Master of a node (itself if it is not a slave).
   [[nodiscard]] int master_of(int node) const { return master_of_[node]; }
 
-  [[nodiscard]] Eigen::VectorXd expand(const Eigen::VectorXd& reduced) const { return T_ * reduced + u0_; }
+  [[nodiscard]] Eigen::VectorXd expand(const Eigen::VectorXd& reduced) const {
+    return T_ * reduced + u0_;
+  }
 
  private:
   int full_size_ = 0;

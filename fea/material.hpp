@@ -9,7 +9,9 @@ struct Material {
   double density_kg_m3 = 0.0;      ///< rho [kg/m^3], >= 0 (only for masses)
 
   /// G = E / (2 (1 + nu)) [Pa].
-  [[nodiscard]] double shear_modulus_Pa() const { return youngs_modulus_Pa / (2.0 * (1.0 + poisson_ratio)); }
+  [[nodiscard]] double shear_modulus_Pa() const {
+    return youngs_modulus_Pa / (2.0 * (1.0 + poisson_ratio));
+  }
 };
 
 /// Throws ModelError naming `what` and the allowed range if E <= 0, nu outside (-1, 0.5),

@@ -9,7 +9,9 @@
 namespace ringtwist::fea {
 
 namespace {
-bool all_finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+bool all_finite(const Eigen::Vector3d& v) {
+  return v.allFinite();
+}
 
 Eigen::Vector3d least_parallel_axis(const Eigen::Vector3d& d) {
   Eigen::Index i = 0;
@@ -69,11 +71,13 @@ int Model::add_spring(Spring s) {
   const std::string what = "spring " + std::to_string(springs_.size());
   check_node(s.node, what.c_str());
   const double n = s.direction.norm();
-  if (!all_finite(s.direction) || !(n > 0.0)) throw ModelError(what + ": direction must be non-zero");
+  if (!all_finite(s.direction) || !(n > 0.0))
+    throw ModelError(what + ": direction must be non-zero");
   s.direction /= n;
   if (!all_finite(s.offset_m)) throw ModelError(what + ": offset must be finite");
   if (!std::isfinite(s.stiffness_N_per_m) || s.stiffness_N_per_m <= 0.0)
-    throw ModelError(what + ": stiffness must be > 0 N/m, got " + std::to_string(s.stiffness_N_per_m));
+    throw ModelError(what + ": stiffness must be > 0 N/m, got " +
+                     std::to_string(s.stiffness_N_per_m));
   if (!std::isfinite(s.gap_m)) throw ModelError(what + ": gap must be finite");
   springs_.push_back(s);
   return static_cast<int>(springs_.size()) - 1;
@@ -90,8 +94,12 @@ int Model::add_rigid_tie(int master, int slave, TieMethod method, const StiffTie
   if (!(stiff.stiffness_factor > 0.0)) throw ModelError("stiff tie: stiffness factor must be > 0");
   SectionProperties s = stiff.section;
   const double f = stiff.stiffness_factor;
-  s.area_m2 *= f; s.Iy_m4 *= f; s.Iz_m4 *= f; s.J_m4 *= f;
-  s.shear_area_y_m2 *= f; s.shear_area_z_m2 *= f;
+  s.area_m2 *= f;
+  s.Iy_m4 *= f;
+  s.Iz_m4 *= f;
+  s.J_m4 *= f;
+  s.shear_area_y_m2 *= f;
+  s.shear_area_z_m2 *= f;
   return add_beam(master, slave, s, stiff.material,
                   least_parallel_axis(nodes_.at(slave) - nodes_.at(master)));
 }

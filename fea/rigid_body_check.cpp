@@ -74,15 +74,16 @@ RigidBodyCheck::RigidBodyCheck(const Model& model) {
     Component& c = components_[comp_of[r.node]];
     const Eigen::Matrix<double, 6, 1> row =
         rigid_modes_at(model.node(r.node) - c.centroid, c.length_scale_m)
-            .row(static_cast<int>(r.dof)).transpose();
+            .row(static_cast<int>(r.dof))
+            .transpose();
     c.fixed_gram += row * row.transpose();
   }
   for (const Spring& s : model.springs()) {
     const Component& c = components_[comp_of[s.node]];
     spring_component_.push_back(comp_of[s.node]);
-    spring_rows_.push_back(
-        (spring_kinematic_row(s).transpose() *
-         rigid_modes_at(model.node(s.node) - c.centroid, c.length_scale_m)).transpose());
+    spring_rows_.push_back((spring_kinematic_row(s).transpose() *
+                            rigid_modes_at(model.node(s.node) - c.centroid, c.length_scale_m))
+                               .transpose());
     spring_is_linear_.push_back(s.kind == SpringKind::Linear ? 1 : 0);
   }
   // Per part: the threshold (relative to the Gram with every spring acting) and the rigid
@@ -97,18 +98,24 @@ RigidBodyCheck::RigidBodyCheck(const Model& model) {
   always_restrained_ = true;
   for (std::size_t ci = 0; ci < components_.size(); ++ci) {
     Component& c = components_[ci];
-    const double lam_max = std::max(Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(all[ci]).eigenvalues().maxCoeff(), 0.0);
+    const double lam_max =
+        std::max(Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(all[ci])
+                     .eigenvalues()
+                     .maxCoeff(),
+                 0.0);
     c.threshold = kRelativeSingularTolerance * kRelativeSingularTolerance * lam_max;
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(c.fixed_gram);
     std::vector<int> cols;
     for (int k = 0; k < 6; ++k)
       if (eig.eigenvalues()[k] <= c.threshold) cols.push_back(k);
     c.free_basis.resize(6, static_cast<int>(cols.size()));
-    for (std::size_t k = 0; k < cols.size(); ++k) c.free_basis.col(static_cast<int>(k)) = eig.eigenvectors().col(cols[k]);
+    for (std::size_t k = 0; k < cols.size(); ++k)
+      c.free_basis.col(static_cast<int>(k)) = eig.eigenvectors().col(cols[k]);
     if (!cols.empty()) always_restrained_ = false;
   }
   for (std::size_t s = 0; s < spring_rows_.size(); ++s)
-    spring_free_rows_.push_back(components_[spring_component_[s]].free_basis.transpose() * spring_rows_[s]);
+    spring_free_rows_.push_back(components_[spring_component_[s]].free_basis.transpose() *
+                                spring_rows_[s]);
 }
 
 std::vector<FreeMotion> RigidBodyCheck::free_motions(const std::vector<char>& spring_acts) const {
@@ -164,11 +171,10 @@ std::vector<FreeMotion> RigidBodyCheck::free_motions(const std::vector<char>& sp
         const double pitch = m.translation.dot(m.rotation) / w2;
         if (std::abs(pitch) > 1e-9 * c.length_scale_m) what += " with axial slide (screw)";
       }
-      const std::string nodes = c.node_count == 1
-                                    ? "node " + std::to_string(c.first_node)
-                                    : std::to_string(c.node_count) + " nodes (" +
-                                          std::to_string(c.first_node) + " .. " +
-                                          std::to_string(c.last_node) + ")";
+      const std::string nodes = c.node_count == 1 ? "node " + std::to_string(c.first_node)
+                                                  : std::to_string(c.node_count) + " nodes (" +
+                                                        std::to_string(c.first_node) + " .. " +
+                                                        std::to_string(c.last_node) + ")";
       m.description = what + " of the part made of " + nodes;
       out.push_back(m);
     }

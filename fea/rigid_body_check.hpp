@@ -18,7 +18,7 @@ namespace ringtwist::fea {
 
 /// One free rigid-body motion of a connected part of the model.
 struct FreeMotion {
-  int component = 0;                  ///< index of the connected part
+  int component = 0;                                      ///< index of the connected part
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  ///< per unit amplitude [m]
   Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     ///< rotation vector [rad]
   Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();   ///< a point on the rotation axis [m]
@@ -34,7 +34,8 @@ class RigidBodyCheck {
   [[nodiscard]] std::vector<FreeMotion> free_motions(const std::vector<char>& spring_acts) const;
 
   /// Throws MechanismError describing the free motions, if any. `context` is appended.
-  void throw_if_mechanism(const std::vector<char>& spring_acts, const std::string& context = "") const;
+  void throw_if_mechanism(const std::vector<char>& spring_acts,
+                          const std::string& context = "") const;
 
   [[nodiscard]] int component_count() const { return static_cast<int>(components_.size()); }
   /// True if restraints and linear springs alone leave no free motion: then no set of
@@ -46,8 +47,9 @@ class RigidBodyCheck {
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     double length_scale_m = 0.0;  ///< largest node distance from the centroid (1 m if 0)
     int first_node = 0, last_node = 0, node_count = 0;
-    Eigen::Matrix<double, 6, 6> fixed_gram = Eigen::Matrix<double, 6, 6>::Zero();  ///< restraints + linear springs
-    double threshold = 0.0;  ///< eigenvalue below which a Gram direction counts as free
+    Eigen::Matrix<double, 6, 6> fixed_gram =
+        Eigen::Matrix<double, 6, 6>::Zero();  ///< restraints + linear springs
+    double threshold = 0.0;      ///< eigenvalue below which a Gram direction counts as free
     Eigen::MatrixXd free_basis;  ///< 6 x k: rigid motions the always-acting constraints leave free
   };
   std::vector<Component> components_;

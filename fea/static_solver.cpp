@@ -25,7 +25,10 @@ std::string count_text(const std::vector<char>& active, const std::vector<int>& 
 }  // namespace
 
 StaticSolver::StaticSolver(Model model, ContactOptions options)
-    : model_(std::move(model)), options_(options), dofs_(model_), rigid_(model_),
+    : model_(std::move(model)),
+      options_(options),
+      dofs_(model_),
+      rigid_(model_),
       factor_(options.factor_kind) {
   if (model_.node_count() == 0) throw ModelError("model has no nodes");
   if (options_.max_iterations < 1) throw ModelError("contact: max_iterations must be >= 1");
@@ -93,13 +96,16 @@ StaticSolver::StaticSolver(Model model, ContactOptions options)
   if (n > 0) factor_.analyze(K_pattern_);
 }
 
-Solution StaticSolver::solve() { return solve(model_.load_vector()); }
+Solution StaticSolver::solve() {
+  return solve(model_.load_vector());
+}
 
 Eigen::VectorXd StaticSolver::load_rhs(const Eigen::VectorXd& full_load) const {
   return dofs_.T().transpose() * (full_load - K_u0_);
 }
 
-Eigen::VectorXd StaticSolver::rhs(const Eigen::VectorXd& load_part, const std::vector<char>& active) const {
+Eigen::VectorXd StaticSolver::rhs(const Eigen::VectorXd& load_part,
+                                  const std::vector<char>& active) const {
   // Acting springs with a gap push with k * gap along b: f += B^T (k g) over the acting set.
   Eigen::VectorXd w(springs_.size());
   for (std::size_t s = 0; s < springs_.size(); ++s) {
@@ -127,9 +133,10 @@ void StaticSolver::refactorize(const std::vector<char>& active, ContactReport& r
   factor_valid_ = false;
   if (!st.positive_definite) {
     const int full = st.failed_column >= 0 ? dofs_.full_index(st.failed_column) : -1;
-    throw MechanismError("the stiffness matrix is not positive definite " + count_text(active, compression_only_) +
-                         (full >= 0 ? "; first failing unknown: " + describe_global_dof(full) : std::string()) +
-                         ". Check for near-mechanisms or extreme stiffness ratios.");
+    throw MechanismError(
+        "the stiffness matrix is not positive definite " + count_text(active, compression_only_) +
+        (full >= 0 ? "; first failing unknown: " + describe_global_dof(full) : std::string()) +
+        ". Check for near-mechanisms or extreme stiffness ratios.");
   }
   factor_valid_ = true;
   factored_set_ = active;
@@ -145,7 +152,8 @@ void StaticSolver::prepare_factor(const std::vector<char>& active, ContactReport
       if (!active[s] && factored_set_[s]) removed.push_back(s);
     }
   // Adding springs to a set that was not a mechanism cannot make one.
-  if (!factor_valid_ || !removed.empty()) rigid_.throw_if_mechanism(active, count_text(active, compression_only_));
+  if (!factor_valid_ || !removed.empty())
+    rigid_.throw_if_mechanism(active, count_text(active, compression_only_));
   const int changes = static_cast<int>(added.size() + removed.size());
   if (!factor_valid_ || factor_.is_supernodal() || changes > options_.max_update_rank ||
       updates_since_refactor_ + changes > options_.refactor_after_updates) {
@@ -183,7 +191,8 @@ void StaticSolver::prepare_factor(const std::vector<char>& active, ContactReport
   factored_set_ = active;
 }
 
-Solution StaticSolver::solve(const Eigen::VectorXd& full_load, const std::vector<char>* initial_active) {
+Solution StaticSolver::solve(const Eigen::VectorXd& full_load,
+                             const std::vector<char>* initial_active) {
   if (full_load.size() != dofs_.full_size())
     throw ModelError("load vector has " + std::to_string(full_load.size()) + " entries, expected " +
                      std::to_string(dofs_.full_size()));
@@ -231,10 +240,16 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load, const std::vector
       const double v = active[s] ? -p[s] : p[s];
       if (v > tol) {
         flips.push_back(s);
-        if (v > worst_v) { worst_v = v; worst = s; }
+        if (v > worst_v) {
+          worst_v = v;
+          worst = s;
+        }
       }
     }
-    if (flips.empty()) { report.converged = true; break; }
+    if (flips.empty()) {
+      report.converged = true;
+      break;
+    }
     visited.insert(active);
     if (one_at_a_time) flips.assign(1, worst);
     std::vector<char> trial = active;
@@ -246,7 +261,10 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load, const std::vector
       trial = active;
       bool any_add = false;
       for (int s : flips)
-        if (!active[s]) { trial[s] = 1; any_add = true; }
+        if (!active[s]) {
+          trial[s] = 1;
+          any_add = true;
+        }
       if (!any_add) {
         const int open_count = static_cast<int>(flips.size());
         int closed_count = 0;
@@ -254,11 +272,14 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load, const std::vector
         int hardest = -1;
         for (int s : flips)
           if (hardest < 0 || p[s] < p[hardest]) hardest = s;
-        if (open_count < closed_count) trial[hardest] = 0;
-        else trial = std::vector<char>(active.size(), 0);  // every contact pulls
-        rigid_.throw_if_mechanism(trial, "when the pulling compression-only springs open: the load "
-                                         "lifts the model off its supports " +
-                                             count_text(trial, compression_only_));
+        if (open_count < closed_count)
+          trial[hardest] = 0;
+        else
+          trial = std::vector<char>(active.size(), 0);  // every contact pulls
+        rigid_.throw_if_mechanism(trial,
+                                  "when the pulling compression-only springs open: the load "
+                                  "lifts the model off its supports " +
+                                      count_text(trial, compression_only_));
       }
     }
     active = std::move(trial);
@@ -266,16 +287,17 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load, const std::vector
       report.cycling_detected = true;
       if (one_at_a_time)
         throw ContactError("contact iteration is cycling between active sets after " +
-                           std::to_string(it) + " iterations " + count_text(active, compression_only_) +
-                           "; largest violation " + std::to_string(worst_v) + " m at spring " +
-                           std::to_string(worst));
+                           std::to_string(it) + " iterations " +
+                           count_text(active, compression_only_) + "; largest violation " +
+                           std::to_string(worst_v) + " m at spring " + std::to_string(worst));
       one_at_a_time = true;
       visited.clear();
     }
   }
   if (!report.converged)
-    throw ContactError("contact iteration did not converge in " + std::to_string(options_.max_iterations) +
-                       " iterations " + count_text(active, compression_only_) +
+    throw ContactError("contact iteration did not converge in " +
+                       std::to_string(options_.max_iterations) + " iterations " +
+                       count_text(active, compression_only_) +
                        "; raise max_iterations or check the load and gaps");
 
   return finish(u_red, full_load, active, std::move(report));
@@ -290,7 +312,10 @@ Solution StaticSolver::finish(const Eigen::VectorXd& u_red, const Eigen::VectorX
   sol.spring_force_N.assign(ns, 0.0);
   for (std::size_t s = 0; s < ns; ++s) {
     const SpringData& d = springs_[s];
-    if (!d.compression_only) { sol.spring_force_N[s] = d.k * p[s]; continue; }
+    if (!d.compression_only) {
+      sol.spring_force_N[s] = d.k * p[s];
+      continue;
+    }
     report.max_penetration_m = std::max(report.max_penetration_m, p[s]);
     if (active[s]) {
       sol.spring_force_N[s] = d.k * p[s];
@@ -322,7 +347,8 @@ Eigen::VectorXd StaticSolver::reactions(const Solution& s, const Eigen::VectorXd
   }
   // The constraint forces of exact links act on the slaves; carry them to the masters.
   for (const RigidLink& l : model_.rigid_links()) {
-    const Eigen::Matrix<double, 6, 6> A = rigid_link_matrix(model_.node(l.slave) - model_.node(l.master));
+    const Eigen::Matrix<double, 6, 6> A =
+        rigid_link_matrix(model_.node(l.slave) - model_.node(l.master));
     r.segment<6>(kDofsPerNode * l.master) += A.transpose() * r.segment<6>(kDofsPerNode * l.slave);
   }
   for (int d = 0; d < r.size(); ++d)

@@ -42,15 +42,15 @@ struct ContactOptions {
 
 struct ContactReport {
   bool converged = false;
-  int iterations = 0;              ///< solves in the active-set iteration
-  int active_count = 0;            ///< compression-only springs in contact at the end
-  std::vector<char> active;        ///< per model spring: 1 if it acts at the end
-  double max_penetration_m = 0.0;  ///< largest penetration of any compression-only spring
+  int iterations = 0;                       ///< solves in the active-set iteration
+  int active_count = 0;                     ///< compression-only springs in contact at the end
+  std::vector<char> active;                 ///< per model spring: 1 if it acts at the end
+  double max_penetration_m = 0.0;           ///< largest penetration of any compression-only spring
   double max_inactive_penetration_m = 0.0;  ///< largest penetration of an inactive spring
-  double max_tension_N = 0.0;      ///< largest pulling force of an active spring (<= 0 ideally)
+  double max_tension_N = 0.0;  ///< largest pulling force of an active spring (<= 0 ideally)
   bool cycling_detected = false;
-  int factorizations = 0;          ///< numeric factorisations during this solve
-  int rank_updates = 0;            ///< springs applied by update/downdate during this solve
+  int factorizations = 0;  ///< numeric factorisations during this solve
+  int rank_updates = 0;    ///< springs applied by update/downdate during this solve
 };
 
 struct Solution {
@@ -58,8 +58,12 @@ struct Solution {
   std::vector<double> spring_force_N;  ///< per spring, compressive force >= 0 (linear: signed)
   ContactReport contact;
 
-  [[nodiscard]] Eigen::Vector3d translation(int node) const { return displacement.segment<3>(6 * node); }
-  [[nodiscard]] Eigen::Vector3d rotation(int node) const { return displacement.segment<3>(6 * node + 3); }
+  [[nodiscard]] Eigen::Vector3d translation(int node) const {
+    return displacement.segment<3>(6 * node);
+  }
+  [[nodiscard]] Eigen::Vector3d rotation(int node) const {
+    return displacement.segment<3>(6 * node + 3);
+  }
 };
 
 class StaticSolver {
@@ -72,14 +76,16 @@ class StaticSolver {
   /// Solves for a full nodal load vector (6 per node). The active-set iteration starts from
   /// `initial_active` if given (one flag per spring), else from the set of the previous
   /// solve (warm start), else from the springs with non-positive gap.
-  Solution solve(const Eigen::VectorXd& full_load, const std::vector<char>* initial_active = nullptr);
+  Solution solve(const Eigen::VectorXd& full_load,
+                 const std::vector<char>* initial_active = nullptr);
 
   [[nodiscard]] const Model& model() const { return model_; }
   [[nodiscard]] const DofMap& dof_map() const { return dofs_; }
   [[nodiscard]] const RigidBodyCheck& rigid_body_check() const { return rigid_; }
   /// Reaction forces at restrained DOFs (full vector, zero elsewhere) [N, N m]:
   /// r = K u + (spring forces) - f, evaluated where the DOF is restrained.
-  [[nodiscard]] Eigen::VectorXd reactions(const Solution& s, const Eigen::VectorXd& full_load) const;
+  [[nodiscard]] Eigen::VectorXd reactions(const Solution& s,
+                                          const Eigen::VectorXd& full_load) const;
   /// Total numeric factorisations / rank-1 updates since construction.
   [[nodiscard]] long total_factorizations() const { return total_factorizations_; }
   [[nodiscard]] long total_rank_updates() const { return total_rank_updates_; }
@@ -97,7 +103,8 @@ class StaticSolver {
   /// T^T (f - K u0): the part of the right-hand side that does not depend on the springs.
   [[nodiscard]] Eigen::VectorXd load_rhs(const Eigen::VectorXd& full_load) const;
   /// load_rhs plus the gap forces k * gap * b of the acting springs.
-  [[nodiscard]] Eigen::VectorXd rhs(const Eigen::VectorXd& load_part, const std::vector<char>& active) const;
+  [[nodiscard]] Eigen::VectorXd rhs(const Eigen::VectorXd& load_part,
+                                    const std::vector<char>& active) const;
   [[nodiscard]] Eigen::VectorXd penetrations(const Eigen::VectorXd& u_reduced) const;
   /// Spring forces, contact report and residual check for a converged reduced solution.
   Solution finish(const Eigen::VectorXd& u_reduced, const Eigen::VectorXd& full_load,
@@ -107,11 +114,11 @@ class StaticSolver {
   ContactOptions options_;
   DofMap dofs_;
   RigidBodyCheck rigid_;
-  SparseMatrix K_full_;         ///< beams only, full DOFs
-  Eigen::VectorXd K_u0_;        ///< K_full u0: forces of the prescribed displacements
-  SparseMatrix K_pattern_;      ///< reduced, upper triangle, union pattern, current values
+  SparseMatrix K_full_;     ///< beams only, full DOFs
+  Eigen::VectorXd K_u0_;    ///< K_full u0: forces of the prescribed displacements
+  SparseMatrix K_pattern_;  ///< reduced, upper triangle, union pattern, current values
   std::vector<double> base_values_;
-  SparseMatrix B_;              ///< rows: spring kinematic rows (reduced)
+  SparseMatrix B_;  ///< rows: spring kinematic rows (reduced)
   std::vector<SpringData> springs_;
   std::vector<int> compression_only_;
   CholmodFactor factor_;

@@ -13,8 +13,9 @@ namespace {
 // Solves rows first_row, first_row + stride, ... (interleaved between the threads, so that the
 // work balances and the result does not depend on timing) with one model, each load case
 // warm-started from the previous one; successive rows run in alternate directions (serpentine).
-void sweep_rows(const RingCase& c, const RingSectionProperties& props, int first_row, int stride, AreaMatrices& out,
-                std::atomic<int>& done, const ProgressFn& progress, long& iterations) {
+void sweep_rows(const RingCase& c, const RingSectionProperties& props, int first_row, int stride,
+                AreaMatrices& out, std::atomic<int>& done, const ProgressFn& progress,
+                long& iterations) {
   RingModel model(c, props);
   const int nf = static_cast<int>(c.axial_force_grid_N.size());
   const int nm = static_cast<int>(c.twisting_moment_grid_Nm.size());
@@ -24,7 +25,8 @@ void sweep_rows(const RingCase& c, const RingSectionProperties& props, int first
   for (int i = first_row; i < nf; i += stride) {
     for (int k = 0; k < nm; ++k) {
       const int j = forward ? k : nm - 1 - k;
-      const RingPosition p = model.solve(c.axial_force_grid_N[i], c.twisting_moment_grid_Nm[j], &state);
+      const RingPosition p =
+          model.solve(c.axial_force_grid_N[i], c.twisting_moment_grid_Nm[j], &state);
       out.area_above_m2[i][j] = p.area_above_m2;
       out.area_below_m2[i][j] = p.area_below_m2;
       out.floating[i][j] = p.floating ? 1 : 0;

@@ -19,7 +19,7 @@ struct AreaMatrices {
   std::vector<double> twisting_moment_Nm;
   std::vector<std::vector<double>> area_above_m2;  ///< [i][j]: force i, moment j
   std::vector<std::vector<double>> area_below_m2;
-  std::vector<std::vector<char>> floating;         ///< no flank contact at (i, j)
+  std::vector<std::vector<char>> floating;  ///< no flank contact at (i, j)
   double side_clearance_m = 0.0;
   double throat_circumference_m = 0.0;  ///< 2 theta_end x inner-corner radius: seated area / d_gr
   double static_twist_mean_rad = 0.0;   ///< mean twist of the inserted ring
@@ -30,6 +30,7 @@ struct AreaMatrices {
 using ProgressFn = std::function<void(int, int)>;
 
 /// Computes both matrices. threads <= 0: use the hardware concurrency.
-AreaMatrices compute_area_matrices(const RingCase& c, int threads = 0, const ProgressFn& progress = {});
+AreaMatrices compute_area_matrices(const RingCase& c, int threads = 0,
+                                   const ProgressFn& progress = {});
 
 }  // namespace ringtwist::mesh

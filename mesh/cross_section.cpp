@@ -12,8 +12,10 @@ namespace ringtwist::mesh {
 
 namespace {
 // `value` is shown in the field's own unit (mm or deg), `scale` converts SI to it.
-[[noreturn]] void bad(const std::string& field, const std::string& range, double value, double scale = 1e3) {
-  throw CaseError("ring." + field, std::string("must be in ") + range + ", got " + number_text(value * scale));
+[[noreturn]] void bad(const std::string& field, const std::string& range, double value,
+                      double scale = 1e3) {
+  throw CaseError("ring." + field,
+                  std::string("must be in ") + range + ", got " + number_text(value * scale));
 }
 constexpr double kToDeg = 180.0 / std::numbers::pi;
 
@@ -36,12 +38,15 @@ std::vector<Point2> outer_face(const SectionShape& s, CrossSection& c) {
     }
     case FaceShape::Barrel: {
       const double drop = s.face.barrel_drop_m;
-      if (!(drop > 0.0) || !(drop < 0.25 * b)) bad("face.barrel_drop_mm", "(0, radial width / 4)", drop);
+      if (!(drop > 0.0) || !(drop < 0.25 * b))
+        bad("face.barrel_drop_mm", "(0, radial width / 4)", drop);
       const double za = s.face.barrel_apex_height_m < 0.0 ? 0.5 * h : s.face.barrel_apex_height_m;
       if (!(za > 0.0) || !(za < h)) bad("face.barrel_apex_height_mm", "(0, height)", za);
       // Arc radius from the centred-apex drop: rho = ((h/2)^2 + drop^2) / (2 drop).
       const double rho = (0.25 * h * h + drop * drop) / (2.0 * drop);
-      if (rho < std::max(za, h - za)) bad("face.barrel_drop_mm", "values whose arc reaches both faces (larger drop or centred apex)", drop);
+      if (rho < std::max(za, h - za))
+        bad("face.barrel_drop_mm",
+            "values whose arc reaches both faces (larger drop or centred apex)", drop);
       const int n = std::max(4, s.face.barrel_segments);
       for (int i = 0; i <= n; ++i) {
         const double z = h * i / n;
@@ -65,10 +70,12 @@ CrossSection make_cross_section(const SectionShape& s) {
     const int n = static_cast<int>(p.vertices.size());
     for (int idx : {p.outer_top, p.outer_bottom, p.inner_top, p.inner_bottom})
       if (idx < 0 || idx >= n)
-        throw CaseError("ring.polygon", "corner indices must be in [0, " + std::to_string(n - 1) + "]");
+        throw CaseError("ring.polygon",
+                        "corner indices must be in [0, " + std::to_string(n - 1) + "]");
     try {
-      return cross_section_from_polygon(p.vertices, p.vertices[p.outer_top], p.vertices[p.outer_bottom],
-                                        p.vertices[p.inner_top], p.vertices[p.inner_bottom], p.liner_contact);
+      return cross_section_from_polygon(p.vertices, p.vertices[p.outer_top],
+                                        p.vertices[p.outer_bottom], p.vertices[p.inner_top],
+                                        p.vertices[p.inner_bottom], p.liner_contact);
     } catch (const std::invalid_argument& e) {
       throw CaseError("ring.polygon.points_mm", e.what());
     }
@@ -84,7 +91,8 @@ CrossSection make_cross_section(const SectionShape& s) {
     const double face_min_r = std::min(c.outer_top.x(), c.outer_bottom.x());
     if (!(f.width_m > 0.0) || !(f.width_m < 0.9 * face_min_r))
       bad("inner.width_mm", "(0, 0.9 x width of the flat flank face)", f.width_m);
-    if (!(f.depth_m > 0.0) || !(f.depth_m < 0.9 * h)) bad("inner.depth_mm", "(0, 0.9 x height)", f.depth_m);
+    if (!(f.depth_m > 0.0) || !(f.depth_m < 0.9 * h))
+      bad("inner.depth_mm", "(0, 0.9 x height)", f.depth_m);
   }
   const double w = f.width_m, d = f.depth_m;
   const bool bottom = f.kind != InnerFeatureKind::None && f.side == Side::Bottom;
@@ -118,7 +126,8 @@ CrossSection cross_section_from_polygon(std::vector<Point2> ccw, const Point2& o
   if (is_self_intersecting(ccw))
     throw std::invalid_argument("section polygon is self-intersecting (or has a repeated vertex)");
   if (signed_area(ccw) <= 0.0)
-    throw std::invalid_argument("section polygon must be counter-clockwise in (r, z) with positive area");
+    throw std::invalid_argument(
+        "section polygon must be counter-clockwise in (r, z) with positive area");
   CrossSection c;
   c.polygon = std::move(ccw);
   c.outer_top = outer_top;
@@ -127,7 +136,10 @@ CrossSection cross_section_from_polygon(std::vector<Point2> ccw, const Point2& o
   c.inner_bottom = inner_bottom;
   c.liner_contact = liner_contact;
   double rmax = 0, zmax = 0;
-  for (const Point2& q : c.polygon) { rmax = std::max(rmax, q.x()); zmax = std::max(zmax, q.y()); }
+  for (const Point2& q : c.polygon) {
+    rmax = std::max(rmax, q.x());
+    zmax = std::max(zmax, q.y());
+  }
   c.radial_width_m = rmax;
   c.height_m = zmax;
   return c;

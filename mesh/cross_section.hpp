@@ -25,7 +25,7 @@ struct FaceProfile {
   double taper_angle_rad = 0.0;  ///< Taper: face inclination; the lower edge touches the bore
   double barrel_drop_m = 0.0;    ///< Barrel: radial recess of the face edges for a centred apex
   double barrel_apex_height_m = -1.0;  ///< Barrel: apex height above the bottom (< 0: mid-height)
-  int barrel_segments = 16;      ///< polygon segments approximating the arc
+  int barrel_segments = 16;            ///< polygon segments approximating the arc
 };
 
 struct InnerFeature {
@@ -37,7 +37,7 @@ struct InnerFeature {
 
 /// A section given directly as a polygon, with its named points.
 struct PolygonSection {
-  std::vector<Point2> vertices;  ///< counter-clockwise
+  std::vector<Point2> vertices;                                              ///< counter-clockwise
   int outer_top = -1, outer_bottom = -1, inner_top = -1, inner_bottom = -1;  ///< vertex indices
   Point2 liner_contact = Point2::Zero();
 };

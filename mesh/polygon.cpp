@@ -8,8 +8,12 @@
 namespace ringtwist::mesh {
 
 namespace {
-double cross(const Point2& a, const Point2& b) { return a.x() * b.y() - a.y() * b.x(); }
-double orient(const Point2& a, const Point2& b, const Point2& c) { return cross(b - a, c - a); }
+double cross(const Point2& a, const Point2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+double orient(const Point2& a, const Point2& b, const Point2& c) {
+  return cross(b - a, c - a);
+}
 
 bool segments_intersect(const Point2& p1, const Point2& p2, const Point2& q1, const Point2& q2) {
   const double d1 = orient(q1, q2, p1), d2 = orient(q1, q2, p2);
@@ -42,7 +46,10 @@ void delaunay_flips(Triangulation& t) {
       for (int e = 0; e < 3; ++e) {
         const int a = t.triangles[ti][e], b = t.triangles[ti][(e + 1) % 3];
         auto it = edge_tri.find({b, a});
-        if (it == edge_tri.end()) { edge_tri[{a, b}] = {ti, e}; continue; }
+        if (it == edge_tri.end()) {
+          edge_tri[{a, b}] = {ti, e};
+          continue;
+        }
         const int tj = it->second.first, ej = it->second.second;
         const int c = t.triangles[ti][(e + 2) % 3];
         const int d = t.triangles[tj][(ej + 2) % 3];
@@ -129,7 +136,10 @@ Triangulation triangulate(const std::vector<Point2>& ccw) {
       const Point2 e1 = ccw[b] - ccw[a], e2 = ccw[c] - ccw[b], e3 = ccw[a] - ccw[c];
       const double q = 2.0 * orient(ccw[a], ccw[b], ccw[c]) /
                        (e1.squaredNorm() + e2.squaredNorm() + e3.squaredNorm());
-      if (q > best_quality) { best_quality = q; best = static_cast<int>(k); }
+      if (q > best_quality) {
+        best_quality = q;
+        best = static_cast<int>(k);
+      }
     }
     if (best >= 0) {
       const std::size_t k = static_cast<std::size_t>(best);
@@ -137,7 +147,8 @@ Triangulation triangulate(const std::vector<Point2>& ccw) {
       idx.erase(idx.begin() + best);
       clipped = true;
     }
-    if (!clipped) throw std::runtime_error("polygon triangulation failed: the polygon is not simple");
+    if (!clipped)
+      throw std::runtime_error("polygon triangulation failed: the polygon is not simple");
   }
   t.triangles.push_back({idx[0], idx[1], idx[2]});
   delaunay_flips(t);

@@ -1,10 +1,10 @@
 #include "mesh/ring_case.hpp"
-#include "fea/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include "fea/number_text.hpp"
 #include "mesh/cross_section.hpp"
 #include "mesh/polygon.hpp"
 
@@ -15,7 +15,8 @@ void require(bool ok, const std::string& field, const std::string& message) {
   if (!ok) throw CaseError(field, message);
 }
 void check_grid(const std::vector<double>& g, const std::string& field) {
-  require(g.size() >= 2, field, "the grid needs at least 2 points, got " + std::to_string(g.size()));
+  require(g.size() >= 2, field,
+          "the grid needs at least 2 points, got " + std::to_string(g.size()));
   for (std::size_t i = 0; i < g.size(); ++i) {
     require(std::isfinite(g[i]), field, "grid values must be finite");
     if (i > 0) require(g[i] > g[i - 1], field, "grid values must increase strictly");
@@ -23,13 +24,16 @@ void check_grid(const std::vector<double>& g, const std::string& field) {
 }
 }  // namespace
 
-double side_clearance_m(const RingCase& c) { return c.groove.height_m - c.section.height_m; }
+double side_clearance_m(const RingCase& c) {
+  return c.groove.height_m - c.section.height_m;
+}
 
 void validate(const RingCase& c) {
   const SectionShape& s = c.section;
   if (!s.polygon.vertices.empty()) {
     const CrossSection cs = make_cross_section(s);  // validates the polygon
-    require(cs.radial_width_m < 0.5 * c.bore_diameter_m, "ring.polygon.points_mm", "the section is wider than the bore radius");
+    require(cs.radial_width_m < 0.5 * c.bore_diameter_m, "ring.polygon.points_mm",
+            "the section is wider than the bore radius");
     RingCase copy = c;
     copy.section = SectionShape{};
     copy.section.radial_width_m = cs.radial_width_m;
@@ -37,48 +41,64 @@ void validate(const RingCase& c) {
     validate(copy);
     return;
   }
-  require(s.radial_width_m > 0 && s.radial_width_m < 0.5 * c.bore_diameter_m, "ring.radial_width_mm",
+  require(s.radial_width_m > 0 && s.radial_width_m < 0.5 * c.bore_diameter_m,
+          "ring.radial_width_mm",
           "must be in (0, bore radius), got " + number_text(s.radial_width_m * 1e3) + " mm");
-  require(s.height_m > 0, "ring.height_mm", "must be > 0, got " + number_text(s.height_m * 1e3) + " mm");
+  require(s.height_m > 0, "ring.height_mm",
+          "must be > 0, got " + number_text(s.height_m * 1e3) + " mm");
   require(c.bore_diameter_m > 0 && std::isfinite(c.bore_diameter_m), "bore.diameter_mm",
           "must be > 0, got " + number_text(c.bore_diameter_m * 1e3) + " mm");
   require(c.groove.height_m > s.height_m, "groove.height_mm",
-          "the groove (" + number_text(c.groove.height_m * 1e3) + " mm) must be higher than the ring (ring.height_mm = " +
+          "the groove (" + number_text(c.groove.height_m * 1e3) +
+              " mm) must be higher than the ring (ring.height_mm = " +
               number_text(s.height_m * 1e3) + " mm)");
   require(c.groove.height_m < 2.0 * s.height_m, "groove.height_mm",
           "must be less than twice the ring height (a side clearance below the ring height), got " +
               number_text(c.groove.height_m * 1e3) + " mm");
-  require(c.groove.root_diameter_m > 0 && c.groove.root_diameter_m < c.bore_diameter_m - 2.0 * s.radial_width_m,
+  require(c.groove.root_diameter_m > 0 &&
+              c.groove.root_diameter_m < c.bore_diameter_m - 2.0 * s.radial_width_m,
           "groove.root_diameter_mm",
-          "must be in (0, bore - 2 x radial width = " + number_text((c.bore_diameter_m - 2 * s.radial_width_m) * 1e3) +
-              ") mm so that the ring clears the groove root, got " + number_text(c.groove.root_diameter_m * 1e3) + " mm");
-  for (const auto& [tilt, field] : {std::pair{c.groove.upper_flank_tilt_rad, "groove.upper_flank_tilt_deg"},
-                                    std::pair{c.groove.lower_flank_tilt_rad, "groove.lower_flank_tilt_deg"}})
-    require(std::abs(tilt) < 0.05, field, "must be within +- 2.86 deg (0.05 rad), got " + number_text(tilt * 180 / std::numbers::pi) + " deg");
-  require(c.end_gap_m >= 0 && c.end_gap_m < 0.05 * std::numbers::pi * c.bore_diameter_m, "ring.end_gap_mm",
-          "must be in [0, 5 % of the circumference), got " + number_text(c.end_gap_m * 1e3) + " mm");
-  require(std::isfinite(c.tangential_force_N) && c.tangential_force_N >= 0, "tension.tangential_force_N",
-          "must be >= 0, got " + number_text(c.tangential_force_N));
+          "must be in (0, bore - 2 x radial width = " +
+              number_text((c.bore_diameter_m - 2 * s.radial_width_m) * 1e3) +
+              ") mm so that the ring clears the groove root, got " +
+              number_text(c.groove.root_diameter_m * 1e3) + " mm");
+  for (const auto& [tilt, field] :
+       {std::pair{c.groove.upper_flank_tilt_rad, "groove.upper_flank_tilt_deg"},
+        std::pair{c.groove.lower_flank_tilt_rad, "groove.lower_flank_tilt_deg"}})
+    require(std::abs(tilt) < 0.05, field,
+            "must be within +- 2.86 deg (0.05 rad), got " +
+                number_text(tilt * 180 / std::numbers::pi) + " deg");
+  require(
+      c.end_gap_m >= 0 && c.end_gap_m < 0.05 * std::numbers::pi * c.bore_diameter_m,
+      "ring.end_gap_mm",
+      "must be in [0, 5 % of the circumference), got " + number_text(c.end_gap_m * 1e3) + " mm");
+  require(std::isfinite(c.tangential_force_N) && c.tangential_force_N >= 0,
+          "tension.tangential_force_N", "must be >= 0, got " + number_text(c.tangential_force_N));
   try {
     fea::validate(c.material, "material");
   } catch (const std::exception& e) {
     const std::string m = e.what();
-    const std::string field = m.find("Young") != std::string::npos   ? "material.youngs_modulus_GPa"
+    const std::string field = m.find("Young") != std::string::npos ? "material.youngs_modulus_GPa"
                               : m.find("Poisson") != std::string::npos ? "material.poisson_ratio"
                                                                        : "material.density_kg_m3";
     throw CaseError(field, m);
   }
   const RingModelOptions& o = c.model;
-  require(o.sections >= 3 && o.sections <= 20000, "model.sections", "must be in [3, 20000], got " + std::to_string(o.sections));
-  require(o.gap_grading >= 1.0 && o.gap_grading <= 100.0, "model.gap_grading", "must be in [1, 100], got " + number_text(o.gap_grading));
-  require(o.tie_stiffness_factor >= 1.0 && o.tie_stiffness_factor <= 1e8, "model.tie_stiffness_factor",
+  require(o.sections >= 3 && o.sections <= 20000, "model.sections",
+          "must be in [3, 20000], got " + std::to_string(o.sections));
+  require(o.gap_grading >= 1.0 && o.gap_grading <= 100.0, "model.gap_grading",
+          "must be in [1, 100], got " + number_text(o.gap_grading));
+  require(o.tie_stiffness_factor >= 1.0 && o.tie_stiffness_factor <= 1e8,
+          "model.tie_stiffness_factor",
           "must be in [1, 1e8], got " + number_text(o.tie_stiffness_factor));
   require(o.contact_stiffness_N_per_m2 >= 1e6 && o.contact_stiffness_N_per_m2 <= 1e16,
-          "model.contact_stiffness_N_per_m2", "must be in [1e6, 1e16], got " + number_text(o.contact_stiffness_N_per_m2));
+          "model.contact_stiffness_N_per_m2",
+          "must be in [1e6, 1e16], got " + number_text(o.contact_stiffness_N_per_m2));
   require(o.soft_support_force_N > 0 && o.soft_support_force_N <= 1.0, "model.soft_support_force_N",
           "must be in (0, 1] N, got " + number_text(o.soft_support_force_N));
   make_cross_section(s);  // shape parameters (bevel sizes, barrel drop, ...)
-  require(!o.closed_ring || c.end_gap_m == 0.0, "model.closed_ring", "a closed ring needs ring.end_gap_mm = 0");
+  require(!o.closed_ring || c.end_gap_m == 0.0, "model.closed_ring",
+          "a closed ring needs ring.end_gap_mm = 0");
   check_grid(c.axial_force_grid_N, "areas.axial_force_N");
   check_grid(c.twisting_moment_grid_Nm, "areas.twisting_moment_Nm");
 }

@@ -22,7 +22,7 @@ class CaseError : public std::invalid_argument {
 };
 
 struct GrooveGeometry {
-  double height_m = 0.0;       ///< H, flank to flank
+  double height_m = 0.0;         ///< H, flank to flank
   double root_diameter_m = 0.0;  ///< diameter of the groove back (root)
   /// Flank tilts [rad]: positive raises the flank's outer (liner-side) edge, as piston tilt
   /// or thermal distortion may. Measured about the bore radius.
@@ -31,10 +31,10 @@ struct GrooveGeometry {
 };
 
 struct RingModelOptions {
-  int sections = 181;              ///< cross-sections over the half ring (>= 3)
-  double gap_grading = 3.0;        ///< element length at theta=0 over that at the gap (>= 1)
+  int sections = 181;        ///< cross-sections over the half ring (>= 3)
+  double gap_grading = 3.0;  ///< element length at theta=0 over that at the gap (>= 1)
   fea::TieMethod tie = fea::TieMethod::ExactConstraint;
-  double tie_stiffness_factor = 1.0e3;   ///< for TieMethod::StiffBeam
+  double tie_stiffness_factor = 1.0e3;  ///< for TieMethod::StiffBeam
   /// Contact penalty per unit circumferential length [N/m per m]; each corner / liner spring
   /// gets this times its tributary length.
   double contact_stiffness_N_per_m2 = 1.0e12;
@@ -54,7 +54,7 @@ struct RingCase {
   fea::Material material;
   double tangential_force_N = 0.0;  ///< ring tension F_t
   double bore_diameter_m = 0.0;
-  double end_gap_m = 0.0;           ///< installed (closed) end gap
+  double end_gap_m = 0.0;  ///< installed (closed) end gap
   GrooveGeometry groove;
   RingModelOptions model;
   std::vector<double> axial_force_grid_N;       ///< F values of the area matrices

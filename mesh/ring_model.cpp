@@ -12,8 +12,12 @@ namespace {
 using Eigen::Vector3d;
 constexpr double kPi = std::numbers::pi;
 
-Vector3d e_r(double t) { return {std::cos(t), std::sin(t), 0.0}; }
-Vector3d e_t(double t) { return {-std::sin(t), std::cos(t), 0.0}; }
+Vector3d e_r(double t) {
+  return {std::cos(t), std::sin(t), 0.0};
+}
+Vector3d e_t(double t) {
+  return {-std::sin(t), std::cos(t), 0.0};
+}
 const Vector3d kEz = Vector3d::UnitZ();
 
 // Section angles: N nodes on [0, theta_end], element lengths in geometric progression with
@@ -36,19 +40,26 @@ Vector3d place(double R_inner, double z_bottom, const Point2& p, double t) {
 }
 }  // namespace
 
-RingModel::RingModel(const RingCase& c) { build(c, nullptr); }
-RingModel::RingModel(const RingCase& c, const RingSectionProperties& p) { build(c, &p); }
+RingModel::RingModel(const RingCase& c) {
+  build(c, nullptr);
+}
+RingModel::RingModel(const RingCase& c, const RingSectionProperties& p) {
+  build(c, &p);
+}
 RingModel::~RingModel() = default;
 RingModel::RingModel(RingModel&&) noexcept = default;
 
-const fea::Model& RingModel::fe_model() const { return solver_->model(); }
+const fea::Model& RingModel::fe_model() const {
+  return solver_->model();
+}
 
 void RingModel::build(const RingCase& c, const RingSectionProperties* properties) {
   validate(c);
   case_ = c;
   section_ = make_cross_section(c.section);
   props_ = properties ? *properties
-                      : compute_section_properties(section_, c.material.poisson_ratio, c.material.density_kg_m3);
+                      : compute_section_properties(section_, c.material.poisson_ratio,
+                                                   c.material.density_kg_m3);
   const PolygonMoments& pm = props_.moments;
   const double D = c.bore_diameter_m, Rb = 0.5 * D;
   const double d_gr = side_clearance_m(c);
@@ -71,7 +82,8 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
   for (int i = 0; i < N; ++i) {
     std::array<int, 5> ids{};
     ids[0] = m.add_node(place(R_inner_, z_bottom_, pm.centroid, theta_[i]));
-    for (int k = 0; k < 4; ++k) ids[k + 1] = m.add_node(place(R_inner_, z_bottom_, corners[k], theta_[i]));
+    for (int k = 0; k < 4; ++k)
+      ids[k + 1] = m.add_node(place(R_inner_, z_bottom_, corners[k], theta_[i]));
     nodes_.push_back(ids);
   }
   // Circumferential beams along the principal axes (axis 1 = local y).
@@ -195,7 +207,8 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
 }
 
 RingPosition RingModel::solve(double F, double M, const std::vector<char>* start) {
-  if (!std::isfinite(F) || !std::isfinite(M)) throw CaseError("load", "axial force and twisting moment must be finite");
+  if (!std::isfinite(F) || !std::isfinite(M))
+    throw CaseError("load", "axial force and twisting moment must be finite");
   const Eigen::VectorXd f = base_load_ + F * unit_force_load_ + M * unit_moment_load_;
   const fea::Solution s = solver_->solve(f, start ? start : &inserted_.active);
   last_u_ = s.displacement;
@@ -241,7 +254,8 @@ RingPosition RingModel::extract(const fea::Solution& s, double F, double M) cons
     sp.liner_force_N = s.spring_force_N[liner_springs_[i]];
     // Throat per radian: the smaller of r x gap at the two corners of the flank (SPEC 3.6).
     auto throat = [&](int outer, int inner) {
-      return std::min(radius[outer] * std::max(gap[outer], 0.0), radius[inner] * std::max(gap[inner], 0.0));
+      return std::min(radius[outer] * std::max(gap[outer], 0.0),
+                      radius[inner] * std::max(gap[inner], 0.0));
     };
     above += weight_[i] * throat(0, 2);
     below += weight_[i] * throat(1, 3);

@@ -64,10 +64,10 @@ struct RingPosition {
   double area_above_m2 = 0.0;  ///< gas-flow area over the upper flank, whole ring (SPEC 3.6)
   double area_below_m2 = 0.0;  ///< gas-flow area under the lower flank, whole ring
   int contact_iterations = 0;
-  int flank_contacts = 0;       ///< corner springs in contact
-  bool floating = false;        ///< no corner touches a flank
+  int flank_contacts = 0;  ///< corner springs in contact
+  bool floating = false;   ///< no corner touches a flank
   double max_penetration_m = 0.0;
-  std::vector<char> active;     ///< contact state (to warm-start a neighbouring load case)
+  std::vector<char> active;  ///< contact state (to warm-start a neighbouring load case)
 };
 
 class RingModel {
@@ -100,7 +100,8 @@ class RingModel {
   [[nodiscard]] const fea::Model& fe_model() const;
   /// Full FE displacement of the last solve (for the renderer and VTK export).
   [[nodiscard]] const Eigen::VectorXd& last_displacement() const { return last_u_; }
-  /// The five node indices of section i: centroid, outer-top, outer-bottom, inner-top, inner-bottom.
+  /// The five node indices of section i: centroid, outer-top, outer-bottom, inner-top,
+  /// inner-bottom.
   [[nodiscard]] std::array<int, 5> section_nodes(int i) const { return nodes_.at(i); }
 
  private:

@@ -2,7 +2,9 @@
 
 namespace ringtwist::mesh {
 
-double cowper_shear_coefficient(double nu) { return 10.0 * (1.0 + nu) / (12.0 + 11.0 * nu); }
+double cowper_shear_coefficient(double nu) {
+  return 10.0 * (1.0 + nu) / (12.0 + 11.0 * nu);
+}
 
 RingSectionProperties compute_section_properties(const CrossSection& s, double nu, double rho) {
   RingSectionProperties p;

@@ -10,11 +10,11 @@
 namespace ringtwist::mesh {
 
 struct RingSectionProperties {
-  PolygonMoments moments;            ///< A, centroid, I_rr, I_zz, I_rz (exact for the polygon)
-  fea::PrincipalAxes2D principal;    ///< axis 1 nearest e_r, angle alpha toward e_z
-  double J_m4 = 0.0;                 ///< Prandtl stress function, P1 FE + Richardson
+  PolygonMoments moments;          ///< A, centroid, I_rr, I_zz, I_rz (exact for the polygon)
+  fea::PrincipalAxes2D principal;  ///< axis 1 nearest e_r, angle alpha toward e_z
+  double J_m4 = 0.0;               ///< Prandtl stress function, P1 FE + Richardson
   double J_estimated_rel_error = 0.0;
-  double shear_coefficient = 0.0;    ///< k of A_s = k A (both directions)
+  double shear_coefficient = 0.0;  ///< k of A_s = k A (both directions)
   double shear_area_m2 = 0.0;
   double mass_per_length_kg_per_m = 0.0;  ///< rho A, per unit length of the centroid line
 };

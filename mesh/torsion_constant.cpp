@@ -48,7 +48,8 @@ double solve_prandtl(const Triangulation& t) {
   Eigen::SparseMatrix<double> K(m, m);
   K.setFromTriplets(trip.begin(), trip.end());
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K);
-  if (solver.info() != Eigen::Success) throw std::runtime_error("torsion solver: factorisation failed");
+  if (solver.info() != Eigen::Success)
+    throw std::runtime_error("torsion solver: factorisation failed");
   const Eigen::VectorXd phi = solver.solve(f);
   // J = 2 integral Phi dA = 2 f . phi (f_i = integral of 2 l_i, so f.phi = 2 integral Phi).
   return f.dot(phi);

@@ -12,10 +12,10 @@
 namespace ringtwist::mesh {
 
 struct TorsionResult {
-  double J_m4 = 0.0;             ///< extrapolated value
-  double J_fine_m4 = 0.0;        ///< on the finest mesh
+  double J_m4 = 0.0;                 ///< extrapolated value
+  double J_fine_m4 = 0.0;            ///< on the finest mesh
   double estimated_rel_error = 0.0;  ///< |J - J_fine| / J, an error indicator
-  int triangles = 0;             ///< on the finest mesh
+  int triangles = 0;                 ///< on the finest mesh
 };
 
 /// `target_triangles`: the finest mesh has at least this many triangles.

@@ -24,11 +24,14 @@ void bracket(const std::vector<double>& g, double x, std::size_t& i, double& t, 
 
 AreaTable::AreaTable(mesh::AreaMatrices m) : m_(std::move(m)) {
   const std::size_t nf = m_.axial_force_N.size(), nm = m_.twisting_moment_Nm.size();
-  if (nf < 2 || nm < 2) throw std::invalid_argument("area matrices need at least 2 x 2 grid points");
+  if (nf < 2 || nm < 2)
+    throw std::invalid_argument("area matrices need at least 2 x 2 grid points");
   for (const auto* a : {&m_.area_above_m2, &m_.area_below_m2}) {
-    if (a->size() != nf) throw std::invalid_argument("area matrix rows do not match the force grid");
+    if (a->size() != nf)
+      throw std::invalid_argument("area matrix rows do not match the force grid");
     for (const auto& row : *a)
-      if (row.size() != nm) throw std::invalid_argument("area matrix columns do not match the moment grid");
+      if (row.size() != nm)
+        throw std::invalid_argument("area matrix columns do not match the moment grid");
   }
 }
 
@@ -39,7 +42,8 @@ InterpolatedAreas AreaTable::lookup(double F, double M) const {
   bracket(m_.axial_force_N, F, i, u, out.clamped);
   bracket(m_.twisting_moment_Nm, M, j, v, out.clamped);
   auto interp = [&](const std::vector<std::vector<double>>& A) {  // Eq. 45
-    return A[i][j] * (1 - u) * (1 - v) + A[i + 1][j] * u * (1 - v) + A[i + 1][j + 1] * u * v + A[i][j + 1] * (1 - u) * v;
+    return A[i][j] * (1 - u) * (1 - v) + A[i + 1][j] * u * (1 - v) + A[i + 1][j + 1] * u * v +
+           A[i][j + 1] * (1 - u) * v;
   };
   out.above_m2 = interp(m_.area_above_m2);
   out.below_m2 = interp(m_.area_below_m2);

@@ -22,18 +22,18 @@ enum class Seat { Floating, Lower, Upper };
 struct PackRing {
   const RingInPack* spec = nullptr;
   RingSectionGeometry geometry;
-  FaceLoadResponse face_loads;       ///< per unit pressure of each volume
-  double clearance_m = 0.0;          ///< d_gr
-  double throat_top_m = 0.0;         ///< flow length of the upper flank when flat (inner corner)
+  FaceLoadResponse face_loads;  ///< per unit pressure of each volume
+  double clearance_m = 0.0;     ///< d_gr
+  double throat_top_m = 0.0;    ///< flow length of the upper flank when flat (inner corner)
   double throat_bottom_m = 0.0;
   double tension_pressure_Pa = 0.0;  ///< p_RT = 2 F_t / (D h)
   double wetted_area_m2 = 0.0;       ///< flank face area (Eq. 14, 15)
   double radial_width_m = 0.0;
-  double contact_lever_m = 0.0;      ///< liner contact radius - centroid radius
+  double contact_lever_m = 0.0;  ///< liner contact radius - centroid radius
   double I_zz_m4 = 0.0, centroid_radius_m = 0.0;
-  int above = 0, behind = 0, below = 0;           ///< network nodes
+  int above = 0, behind = 0, below = 0;  ///< network nodes
   int path_upper = 0, path_lower = 0, path_gap = 0, path_collapse = 0;
-  int state = -1;                                 ///< index of x (v follows), no-twist only
+  int state = -1;  ///< index of x (v follows), no-twist only
 };
 
 int vertex_index(const std::vector<mesh::Point2>& poly, const mesh::Point2& p) {
@@ -50,8 +50,11 @@ class PackModel : public OdeSystem {
     top_land_ = net_.add_volume("top land", e.top_land_volume_m3, e.top_land_temperature_K);
     for (int k = 0; k < n; ++k) {
       const RingInPack& r = e.rings[k];
-      behind_.push_back(net_.add_volume("behind " + r.name, r.groove_volume_m3, r.groove_temperature_K));
-      if (k + 1 < n) land_.push_back(net_.add_volume("land below " + r.name, r.land_below_volume_m3, r.land_below_temperature_K));
+      behind_.push_back(
+          net_.add_volume("behind " + r.name, r.groove_volume_m3, r.groove_temperature_K));
+      if (k + 1 < n)
+        land_.push_back(net_.add_volume("land below " + r.name, r.land_below_volume_m3,
+                                        r.land_below_temperature_K));
     }
     chamber_ = net_.add_boundary("chamber", e.chamber_gas_temperature_K);
     crankcase_ = net_.add_boundary("crankcase", e.crankcase_temperature_K);
@@ -99,7 +102,8 @@ class PackModel : public OdeSystem {
   std::vector<double> initial_state() {
     std::vector<double> y(static_cast<std::size_t>(size_), 0.0);
     for (int node = 0; node < net_.node_count(); ++node)
-      if (!net_.is_boundary(node)) net_.set_volume_pressure(y.data(), node, e_.crankcase_pressure_Pa);
+      if (!net_.is_boundary(node))
+        net_.set_volume_pressure(y.data(), node, e_.crankcase_pressure_Pa);
     net_.set_volume_pressure(y.data(), top_land_, e_.chamber.pressure_Pa(0.0));
     // Seat each no-twist ring on the flank its initial force pushes it to.
     std::vector<RingState> rs;
@@ -133,7 +137,8 @@ class PackModel : public OdeSystem {
   }
 
   // Computes the derivatives (if dydt), the path flows (if mdot) and the rings' loads (if rs).
-  void evaluate(double t, const double* y, double* dydt, std::vector<double>* mdot, std::vector<RingState>* rs) {
+  void evaluate(double t, const double* y, double* dydt, std::vector<double>* mdot,
+                std::vector<RingState>* rs) {
     const double theta = omega_ * t;
     boundary_p_[chamber_] = e_.chamber.pressure_Pa(theta * 180.0 / kPi);
     boundary_p_[crankcase_] = e_.crankcase_pressure_Pa;
@@ -151,9 +156,13 @@ class PackModel : public OdeSystem {
       const FaceLoads L = pr.face_loads({pa, pb, pg});
       const double inertia = r.mass_kg * a_down;  // +m d2s/dt2 up (SPEC 4.1)
       double x = 0.0, v = 0.0;
-      if (pr.state >= 0) { x = y[pr.state]; v = y[pr.state + 1]; }
+      if (pr.state >= 0) {
+        x = y[pr.state];
+        v = y[pr.state + 1];
+      }
       const double p_net = pr.tension_pressure_Pa + pg - 0.5 * (pa + pb);
-      const double friction = liner_friction_N(e_.bore_m, r.ring.section.height_m, e_.oil_viscosity_Pa_s, p_net, -v_down + v);
+      const double friction = liner_friction_N(e_.bore_m, r.ring.section.height_m,
+                                               e_.oil_viscosity_Pa_s, p_net, -v_down + v);
       double F = L.axial_force_N + inertia + friction;
       const double M = L.twisting_moment_Nm + friction * pr.contact_lever_m;
       RingState st;
@@ -161,8 +170,8 @@ class PackModel : public OdeSystem {
       st.twisting_moment_Nm = M;
       if (pr.state >= 0) {
         if (seat_[k] == Seat::Floating)
-          F += squeeze_force_N(r.squeeze_factor, e_.oil_viscosity_Pa_s, v, pr.wetted_area_m2, pr.radial_width_m, x,
-                               pr.clearance_m - x, r.min_film_m);
+          F += squeeze_force_N(r.squeeze_factor, e_.oil_viscosity_Pa_s, v, pr.wetted_area_m2,
+                               pr.radial_width_m, x, pr.clearance_m - x, r.min_film_m);
         const double xc = std::clamp(x, 0.0, pr.clearance_m);
         st.area_above_m2 = (pr.clearance_m - xc) * pr.throat_top_m;
         st.area_below_m2 = xc * pr.throat_bottom_m;
@@ -218,9 +227,16 @@ class PackModel : public OdeSystem {
         const double Q = adhesion_force_N(pr.spec->adhesion_factor, pr.wetted_area_m2);
         const double F = last_force_[k];
         switch (seat_[k]) {
-          case Seat::Floating: g0 = y[pr.state]; g1 = pr.clearance_m - y[pr.state]; break;
-          case Seat::Lower: g0 = F - Q; break;
-          case Seat::Upper: g0 = -F - Q; break;
+          case Seat::Floating:
+            g0 = y[pr.state];
+            g1 = pr.clearance_m - y[pr.state];
+            break;
+          case Seat::Lower:
+            g0 = F - Q;
+            break;
+          case Seat::Upper:
+            g0 = -F - Q;
+            break;
         }
       }
       g[2 * k] = g0;
@@ -311,8 +327,8 @@ class PackModel : public OdeSystem {
 // to the peak chamber pressure against the case's tolerance, ring positions against
 // kPositionTolerance of their clearance (a ring bouncing at the cycle's end differs by a
 // fraction of a micrometre from cycle to cycle).
-double cycle_change(const PackModel& m, const std::vector<double>& a, const std::vector<double>& b, double p_ref,
-                    double tol) {
+double cycle_change(const PackModel& m, const std::vector<double>& a, const std::vector<double>& b,
+                    double p_ref, double tol) {
   const GasNetwork& net = m.network();
   std::vector<double> bp(static_cast<std::size_t>(net.node_count()), 1e5), pa, pb, T;
   net.node_states(a.data(), bp, pa, T);
@@ -321,7 +337,8 @@ double cycle_change(const PackModel& m, const std::vector<double>& a, const std:
   for (int i = 0; i < net.node_count(); ++i)
     if (!net.is_boundary(i)) d = std::max(d, std::abs(pa[i] - pb[i]) / (p_ref * tol));
   for (const PackRing& r : m.rings())
-    if (r.state >= 0) d = std::max(d, std::abs(a[r.state] - b[r.state]) / (kPositionTolerance * r.clearance_m));
+    if (r.state >= 0)
+      d = std::max(d, std::abs(a[r.state] - b[r.state]) / (kPositionTolerance * r.clearance_m));
   return d;
 }
 }  // namespace
@@ -379,8 +396,14 @@ CycleResult run_cycles(const EngineCase& e) {
       PathTotal pt{net.path_name(j), net.node_name(net.path_from(j)), net.node_name(net.path_to(j)),
                    net.forward_mass(y.data(), j), net.backward_mass(y.data(), j)};
       const double fwd = pt.forward_kg, bwd = pt.backward_kg;
-      if (net.path_from(j) == model.chamber_node()) { net_in += fwd - bwd; gross += fwd + bwd; }
-      if (net.path_to(j) == model.crankcase_node()) { to_crankcase += fwd - bwd; gross += fwd + bwd; }
+      if (net.path_from(j) == model.chamber_node()) {
+        net_in += fwd - bwd;
+        gross += fwd + bwd;
+      }
+      if (net.path_to(j) == model.crankcase_node()) {
+        to_crankcase += fwd - bwd;
+        gross += fwd + bwd;
+      }
       res.paths.push_back(pt);
     }
     const double stored = net.volume_mass(y.data()) - net.volume_mass(start.data());

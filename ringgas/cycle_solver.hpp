@@ -64,17 +64,17 @@ struct PathTotal {
 
 struct CycleResult {
   std::vector<std::string> volume_names;
-  std::vector<PathTotal> paths;        ///< totals over the last cycle
-  std::vector<CycleRow> rows;          ///< the last cycle, every output step
+  std::vector<PathTotal> paths;  ///< totals over the last cycle
+  std::vector<CycleRow> rows;    ///< the last cycle, every output step
   int cycles = 0;
   bool converged = false;
   std::vector<double> cycle_change;    ///< change over each cycle / its tolerance (<= 1: converged)
   double blowby_kg_per_cycle = 0.0;    ///< net mass into the crankcase
   double backflow_kg_per_cycle = 0.0;  ///< mass from the top land back into the chamber
   double blowby_L_per_min = 0.0;       ///< at 0 degC and 1 atm (normal litres)
-  double mass_residual_rel = 0.0;      ///< |change of stored mass - net boundary inflow| / throughput
-  std::vector<long> clamped_outputs;   ///< per ring: output steps with (F, M) off the grid
-  std::vector<ImpactEvent> impacts;    ///< flank impacts of no-twist rings in the last cycle
+  double mass_residual_rel = 0.0;  ///< |change of stored mass - net boundary inflow| / throughput
+  std::vector<long> clamped_outputs;  ///< per ring: output steps with (F, M) off the grid
+  std::vector<ImpactEvent> impacts;   ///< flank impacts of no-twist rings in the last cycle
   OdeStats ode;
 };
 

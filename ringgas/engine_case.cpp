@@ -1,8 +1,9 @@
 #include "ringgas/engine_case.hpp"
-#include "fea/number_text.hpp"
 
 #include <cmath>
 #include <stdexcept>
+
+#include "fea/number_text.hpp"
 
 namespace ringtwist::ringgas {
 
@@ -18,10 +19,14 @@ void positive(double v, const std::string& field, const std::string& unit) {
 void validate(const EngineCase& e) {
   positive(e.bore_m, "engine.bore_mm", "m");
   positive(e.crank.crank_radius_m, "engine.stroke_mm", "m");
-  require(e.crank.rod_length_m > e.crank.crank_radius_m, "engine.rod_length_mm", "must exceed half the stroke");
-  require(e.speed_rpm >= 100 && e.speed_rpm <= 20000, "engine.speed_rpm", "must be in [100, 20000], got " + number_text(e.speed_rpm));
-  require(e.gas.gamma > 1.0 && e.gas.gamma < 1.7, "gas.gamma", "must be in (1, 1.7), got " + number_text(e.gas.gamma));
-  require(e.gas.discharge_coefficient > 0 && e.gas.discharge_coefficient <= 1, "gas.discharge_coefficient",
+  require(e.crank.rod_length_m > e.crank.crank_radius_m, "engine.rod_length_mm",
+          "must exceed half the stroke");
+  require(e.speed_rpm >= 100 && e.speed_rpm <= 20000, "engine.speed_rpm",
+          "must be in [100, 20000], got " + number_text(e.speed_rpm));
+  require(e.gas.gamma > 1.0 && e.gas.gamma < 1.7, "gas.gamma",
+          "must be in (1, 1.7), got " + number_text(e.gas.gamma));
+  require(e.gas.discharge_coefficient > 0 && e.gas.discharge_coefficient <= 1,
+          "gas.discharge_coefficient",
           "must be in (0, 1], got " + number_text(e.gas.discharge_coefficient));
   positive(e.gas.gas_constant_J_per_kgK, "gas.gas_constant_J_per_kgK", "J/(kg K)");
   positive(e.crankcase_pressure_Pa, "crankcase.pressure_kPa", "Pa");
@@ -30,9 +35,11 @@ void validate(const EngineCase& e) {
   positive(e.top_land_temperature_K, "top_land.temperature_K", "K");
   positive(e.top_land_flow_area_m2, "top_land.flow_area_mm2", "m^2");
   positive(e.chamber_gas_temperature_K, "chamber.gas_temperature_K", "K");
-  require(e.oil_viscosity_Pa_s >= 0 && e.oil_viscosity_Pa_s < 10, "oil.viscosity_mPa_s", "must be in [0, 10000) mPa s");
+  require(e.oil_viscosity_Pa_s >= 0 && e.oil_viscosity_Pa_s < 10, "oil.viscosity_mPa_s",
+          "must be in [0, 10000) mPa s");
   require(!e.chamber.angles_deg().empty(), "chamber", "no chamber pressure trace");
-  require(!e.rings.empty() && e.rings.size() <= 3, "rings", "the pack needs 1 to 3 rings, got " + std::to_string(e.rings.size()));
+  require(!e.rings.empty() && e.rings.size() <= 3, "rings",
+          "the pack needs 1 to 3 rings, got " + std::to_string(e.rings.size()));
   for (std::size_t k = 0; k < e.rings.size(); ++k) {
     const RingInPack& r = e.rings[k];
     const std::string f = "rings[" + std::to_string(k) + "].";
@@ -45,25 +52,30 @@ void validate(const EngineCase& e) {
       positive(r.land_below_temperature_K, f + "land_below_temperature_K", "K");
     }
     require(r.restitution >= 0 && r.restitution <= 1, f + "restitution", "must be in [0, 1]");
-    require(r.squeeze_factor >= 0 && r.squeeze_factor <= 1, f + "squeeze_factor", "must be in [0, 1]");
-    require(r.adhesion_factor >= 0 && r.adhesion_factor <= 1, f + "adhesion_factor", "must be in [0, 1]");
+    require(r.squeeze_factor >= 0 && r.squeeze_factor <= 1, f + "squeeze_factor",
+            "must be in [0, 1]");
+    require(r.adhesion_factor >= 0 && r.adhesion_factor <= 1, f + "adhesion_factor",
+            "must be in [0, 1]");
     positive(r.min_film_m, f + "min_film_um", "m");
     require(r.mode == RingMode::NoTwist || r.areas.has_value(), f + "mode",
             "twist mode needs the ring's area matrices");
     require(std::abs(r.ring.bore_diameter_m - e.bore_m) < 1e-6 * e.bore_m, f + "case",
-            "the ring case's bore (" + number_text(r.ring.bore_diameter_m * 1e3) + " mm) differs from the engine's (" +
-                number_text(e.bore_m * 1e3) + " mm)");
+            "the ring case's bore (" + number_text(r.ring.bore_diameter_m * 1e3) +
+                " mm) differs from the engine's (" + number_text(e.bore_m * 1e3) + " mm)");
     mesh::validate(r.ring);
   }
-  require(e.cycle.convergence_tolerance > 0 && e.cycle.convergence_tolerance < 0.1, "cycle.convergence_tolerance",
-          "must be in (0, 0.1)");
-  require(e.cycle.max_cycles >= 2 && e.cycle.max_cycles <= 1000, "cycle.max_cycles", "must be in [2, 1000]");
+  require(e.cycle.convergence_tolerance > 0 && e.cycle.convergence_tolerance < 0.1,
+          "cycle.convergence_tolerance", "must be in (0, 0.1)");
+  require(e.cycle.max_cycles >= 2 && e.cycle.max_cycles <= 1000, "cycle.max_cycles",
+          "must be in [2, 1000]");
   require(e.cycle.output_step_deg >= 0.05 && e.cycle.output_step_deg <= 10 &&
-              std::abs(720.0 / e.cycle.output_step_deg - std::round(720.0 / e.cycle.output_step_deg)) < 1e-9,
+              std::abs(720.0 / e.cycle.output_step_deg -
+                       std::round(720.0 / e.cycle.output_step_deg)) < 1e-9,
           "cycle.output_step_deg", "must be in [0.05, 10] and divide 720");
-  require(e.cycle.relative_tolerance >= 1e-10 && e.cycle.relative_tolerance <= 1e-3, "cycle.relative_tolerance",
-          "must be in [1e-10, 1e-3]");
-  require(e.cycle.max_step_deg > 0 && e.cycle.max_step_deg <= 10, "cycle.max_step_deg", "must be in (0, 10]");
+  require(e.cycle.relative_tolerance >= 1e-10 && e.cycle.relative_tolerance <= 1e-3,
+          "cycle.relative_tolerance", "must be in [1e-10, 1e-3]");
+  require(e.cycle.max_step_deg > 0 && e.cycle.max_step_deg <= 10, "cycle.max_step_deg",
+          "must be in (0, 10]");
 }
 
 }  // namespace ringtwist::ringgas

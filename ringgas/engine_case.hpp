@@ -27,18 +27,18 @@ enum class RingMode {
 struct RingInPack {
   std::string name;
   RingMode mode = RingMode::NoTwist;
-  mesh::RingCase ring;                     ///< section, material, tension, groove, bore
+  mesh::RingCase ring;  ///< section, material, tension, groove, bore
   double mass_kg = 0.0;
   double end_gap_area_m2 = 0.0;
-  double groove_volume_m3 = 0.0;           ///< behind the ring
+  double groove_volume_m3 = 0.0;  ///< behind the ring
   double groove_temperature_K = 400.0;
-  double land_below_volume_m3 = 0.0;       ///< the land under this ring (unused for the last)
+  double land_below_volume_m3 = 0.0;  ///< the land under this ring (unused for the last)
   double land_below_temperature_K = 400.0;
-  double restitution = 0.3;                ///< Eq. 16, in [0, 1]
-  double squeeze_factor = 0.0;             ///< f_s of Eq. 14, in [0, 1]
-  double adhesion_factor = 0.0;            ///< f_a of Eq. 15, in [0, 1]
-  double min_film_m = 1e-6;                ///< film thickness at contact for Eq. 14
-  std::optional<AreaTable> areas;          ///< required in twist mode
+  double restitution = 0.3;        ///< Eq. 16, in [0, 1]
+  double squeeze_factor = 0.0;     ///< f_s of Eq. 14, in [0, 1]
+  double adhesion_factor = 0.0;    ///< f_a of Eq. 15, in [0, 1]
+  double min_film_m = 1e-6;        ///< film thickness at contact for Eq. 14
+  std::optional<AreaTable> areas;  ///< required in twist mode
 };
 
 struct CycleOptions {
@@ -47,8 +47,8 @@ struct CycleOptions {
   double convergence_tolerance = 1e-4;
   int max_cycles = 40;
   double output_step_deg = 0.5;
-  double relative_tolerance = 1e-6;     ///< CVODE
-  double max_step_deg = 1.0;            ///< CVODE step limit (resolves the pressure trace)
+  double relative_tolerance = 1e-6;  ///< CVODE
+  double max_step_deg = 1.0;         ///< CVODE step limit (resolves the pressure trace)
 };
 
 struct EngineCase {
@@ -65,7 +65,7 @@ struct EngineCase {
   double top_land_temperature_K = 450.0;
   double top_land_flow_area_m2 = 0.0;  ///< chamber <-> top land (top-land clearance annulus)
   double oil_viscosity_Pa_s = 0.01;
-  std::vector<RingInPack> rings;        ///< 1 to 3, top first
+  std::vector<RingInPack> rings;  ///< 1 to 3, top first
   CycleOptions cycle;
 };
 

@@ -58,8 +58,9 @@ void GasNetwork::node_states(const double* y, const std::vector<double>& bp, std
   }
 }
 
-void GasNetwork::rates(const double* y, const std::vector<double>& bp, const std::vector<double>& area,
-                       double* dydt, std::vector<double>& mdot) const {
+void GasNetwork::rates(const double* y, const std::vector<double>& bp,
+                       const std::vector<double>& area, double* dydt,
+                       std::vector<double>& mdot) const {
   std::vector<double> p, T;
   node_states(y, bp, p, T);
   for (int k = 0; k < state_size(); ++k) dydt[k] = 0.0;

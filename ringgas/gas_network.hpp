@@ -47,11 +47,15 @@ class GasNetwork {
   void node_states(const double* y, const std::vector<double>& boundary_p, std::vector<double>& p,
                    std::vector<double>& T) const;
   /// Path mass flows [kg/s] for the given path areas [m^2], and the state derivatives.
-  void rates(const double* y, const std::vector<double>& boundary_p, const std::vector<double>& area_m2,
-             double* dydt, std::vector<double>& mdot) const;
+  void rates(const double* y, const std::vector<double>& boundary_p,
+             const std::vector<double>& area_m2, double* dydt, std::vector<double>& mdot) const;
   /// Cumulative forward / backward mass of a path in the state [kg].
-  [[nodiscard]] double forward_mass(const double* y, int path) const { return y[cumulative_offset_ + 2 * path]; }
-  [[nodiscard]] double backward_mass(const double* y, int path) const { return y[cumulative_offset_ + 2 * path + 1]; }
+  [[nodiscard]] double forward_mass(const double* y, int path) const {
+    return y[cumulative_offset_ + 2 * path];
+  }
+  [[nodiscard]] double backward_mass(const double* y, int path) const {
+    return y[cumulative_offset_ + 2 * path + 1];
+  }
   /// Total gas mass in the volumes [kg].
   [[nodiscard]] double volume_mass(const double* y) const;
   /// A reference mass per volume (at 1 bar) for absolute tolerances.

@@ -64,9 +64,15 @@ struct EmbeddedSolver {
   std::vector<double> y, f0, f1;
 };
 
-SUNLinearSolver_Type embedded_type(SUNLinearSolver) { return SUNLINEARSOLVER_MATRIX_EMBEDDED; }
-SUNLinearSolver_ID embedded_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-int embedded_initialize(SUNLinearSolver) { return 0; }
+SUNLinearSolver_Type embedded_type(SUNLinearSolver) {
+  return SUNLINEARSOLVER_MATRIX_EMBEDDED;
+}
+SUNLinearSolver_ID embedded_id(SUNLinearSolver) {
+  return SUNLINEARSOLVER_CUSTOM;
+}
+int embedded_initialize(SUNLinearSolver) {
+  return 0;
+}
 
 int embedded_prepare(EmbeddedSolver* e);
 int embedded_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector rhs, realtype) {
@@ -92,7 +98,8 @@ int embedded_free(SUNLinearSolver S) {
 }
 
 void check(int flag, const char* what) {
-  if (flag < 0) throw OdeError(std::string("CVODE: ") + what + " failed (flag " + std::to_string(flag) + ")");
+  if (flag < 0)
+    throw OdeError(std::string("CVODE: ") + what + " failed (flag " + std::to_string(flag) + ")");
 }
 // CVODE's (and the SUNDIALS logger's) error output goes to our exceptions instead of stderr.
 void quiet_errors(int, const char*, const char*, char*, void*) {}
@@ -106,8 +113,8 @@ int embedded_prepare(EmbeddedSolver* e) {
   long nst = 0, ncf = 0;
   CVodeGetNumSteps(m.cvode, &nst);
   CVodeGetNumNonlinSolvConvFails(m.cvode, &ncf);
-  const bool new_jacobian =
-      e->jacobian_stale || nst - e->steps_at_jacobian >= kJacobianAge || ncf != e->convfails_at_jacobian;
+  const bool new_jacobian = e->jacobian_stale || nst - e->steps_at_jacobian >= kJacobianAge ||
+                            ncf != e->convfails_at_jacobian;
   if (!new_jacobian && gamma == e->gamma) return 0;  // the factor is current
   e->gamma = gamma;
   if (new_jacobian) {
@@ -133,9 +140,14 @@ int embedded_prepare(EmbeddedSolver* e) {
       e->y[j] = yv[j] + inc;
       const bool ok = m.system->rhs(t, e->y.data(), e->f1.data());
       e->y[j] = yv[j];
-      if (!ok) { N_VDestroy(ewt); return 1; }
-      for (int r = 0; r < nd; ++r) e->Jdd(r, c) = (e->f1[e->dynamic[r]] - e->f0[e->dynamic[r]]) / inc;
-      for (int r = 0; r < nq; ++r) e->Jqd(r, c) = (e->f1[e->quadrature[r]] - e->f0[e->quadrature[r]]) / inc;
+      if (!ok) {
+        N_VDestroy(ewt);
+        return 1;
+      }
+      for (int r = 0; r < nd; ++r)
+        e->Jdd(r, c) = (e->f1[e->dynamic[r]] - e->f0[e->dynamic[r]]) / inc;
+      for (int r = 0; r < nq; ++r)
+        e->Jqd(r, c) = (e->f1[e->quadrature[r]] - e->f0[e->quadrature[r]]) / inc;
     }
     N_VDestroy(ewt);
     e->jacobian_stale = false;
@@ -148,13 +160,15 @@ int embedded_prepare(EmbeddedSolver* e) {
 }
 }  // namespace
 
-OdeIntegrator::OdeIntegrator(OdeSystem& system, const OdeOptions& o, double t0, const std::vector<double>& y0)
+OdeIntegrator::OdeIntegrator(OdeSystem& system, const OdeOptions& o, double t0,
+                             const std::vector<double>& y0)
     : impl_(std::make_unique<Impl>()), t_(t0), y_(y0) {
   Impl& m = *impl_;
   m.system = &system;
   m.n = system.size();
   if (static_cast<int>(y0.size()) != m.n) throw OdeError("initial state has the wrong size");
-  if (static_cast<int>(o.absolute_tolerance.size()) != m.n) throw OdeError("absolute tolerances have the wrong size");
+  if (static_cast<int>(o.absolute_tolerance.size()) != m.n)
+    throw OdeError("absolute tolerances have the wrong size");
   check(SUNContext_Create(nullptr, &m.ctx), "SUNContext_Create");
   m.y = N_VNew_Serial(m.n, m.ctx);
   m.abstol = N_VNew_Serial(m.n, m.ctx);
@@ -189,7 +203,8 @@ OdeIntegrator::OdeIntegrator(OdeSystem& system, const OdeOptions& o, double t0, 
   if (o.max_step > 0) check(CVodeSetMaxStep(m.cvode, o.max_step), "CVodeSetMaxStep");
   if (o.nonlinear_convergence > 0)
     check(CVodeSetNonlinConvCoef(m.cvode, o.nonlinear_convergence), "CVodeSetNonlinConvCoef");
-  if (system.root_count() > 0) check(CVodeRootInit(m.cvode, system.root_count(), root_callback), "CVodeRootInit");
+  if (system.root_count() > 0)
+    check(CVodeRootInit(m.cvode, system.root_count(), root_callback), "CVodeRootInit");
 }
 
 OdeIntegrator::~OdeIntegrator() = default;
@@ -207,7 +222,8 @@ void OdeIntegrator::reset(double t, const std::vector<double>& y) {
   ++m.extra.restarts;
   t_ = t;
   y_ = y;
-  if (t_stop_ > t) check(CVodeSetStopTime(m.cvode, t_stop_), "CVodeSetStopTime");  // ReInit clears it
+  if (t_stop_ > t)
+    check(CVodeSetStopTime(m.cvode, t_stop_), "CVodeSetStopTime");  // ReInit clears it
 }
 
 void OdeIntegrator::set_stop_time(double t_stop) {
@@ -223,15 +239,16 @@ const std::vector<double>& OdeIntegrator::advance_to(double t_out) {
     realtype t_reached = t_;
     const int flag = CVode(m.cvode, t_out, m.y, &t_reached, CV_NORMAL);
     if (flag < 0)
-      throw OdeError("CVODE could not integrate past t = " + std::to_string(t_reached) + " s (flag " +
-                     std::to_string(flag) + "); try a smaller tolerance or step");
+      throw OdeError("CVODE could not integrate past t = " + std::to_string(t_reached) +
+                     " s (flag " + std::to_string(flag) + "); try a smaller tolerance or step");
     t_ = t_reached;
     for (int i = 0; i < m.n; ++i) y_[i] = NV_Ith_S(m.y, i);
     if (flag == CV_ROOT_RETURN) {
       check(CVodeGetRootInfo(m.cvode, fired.data()), "CVodeGetRootInfo");
       ++m.extra.events;
       if (m.system->on_roots(t_, y_, fired)) reset(t_, y_);
-      if (++guard > 100000) throw OdeError("more than 100000 events in one output interval (chattering)");
+      if (++guard > 100000)
+        throw OdeError("more than 100000 events in one output interval (chattering)");
     }
   }
   return y_;

@@ -21,7 +21,10 @@ class OdeSystem {
   virtual void roots(double /*t*/, const double* /*y*/, double* /*g*/) {}
   /// Called at an event with the state at the root (editable) and which roots fired (+1 rising,
   /// -1 falling, 0 none). Returns true if the state or the discrete mode changed.
-  virtual bool on_roots(double /*t*/, std::vector<double>& /*y*/, const std::vector<int>& /*fired*/) { return false; }
+  virtual bool on_roots(double /*t*/, std::vector<double>& /*y*/,
+                        const std::vector<int>& /*fired*/) {
+    return false;
+  }
   /// Components that no right-hand side depends on (running integrals such as cumulative
   /// flows): the finite-difference Jacobian skips their (zero) columns.
   [[nodiscard]] virtual std::vector<int> quadrature_components() const { return {}; }
@@ -48,7 +51,8 @@ class OdeError : public std::runtime_error {
 
 class OdeIntegrator {
  public:
-  OdeIntegrator(OdeSystem& system, const OdeOptions& options, double t0, const std::vector<double>& y0);
+  OdeIntegrator(OdeSystem& system, const OdeOptions& options, double t0,
+                const std::vector<double>& y0);
   ~OdeIntegrator();
   OdeIntegrator(const OdeIntegrator&) = delete;
   OdeIntegrator& operator=(const OdeIntegrator&) = delete;

@@ -20,14 +20,16 @@ double flow_at_ratio(double p1, double T1, double r, double A, const GasProperti
   const double gm = g.gamma;
   const double rc = critical_pressure_ratio(gm);
   if (r < rc) r = rc;
-  const double c = g.discharge_coefficient * A * std::sqrt(2.0 * gm / (g.gas_constant_J_per_kgK * (gm - 1.0)));
+  const double c =
+      g.discharge_coefficient * A * std::sqrt(2.0 * gm / (g.gas_constant_J_per_kgK * (gm - 1.0)));
   const double lr = std::log(r);  // r^a = exp(a ln r): one log for both powers
   const double term = 1.0 - std::exp((gm - 1.0) / gm * lr);
   return c * p1 / std::sqrt(T1) * std::exp(lr / gm) * std::sqrt(term > 0.0 ? term : 0.0);
 }
 }  // namespace
 
-double orifice_mass_flow(double p_a, double T_a, double p_b, double T_b, double A, const GasProperties& g) {
+double orifice_mass_flow(double p_a, double T_a, double p_b, double T_b, double A,
+                         const GasProperties& g) {
   if (A <= 0.0 || p_a == p_b) return 0.0;
   const bool forward = p_a > p_b;
   const double p1 = forward ? p_a : p_b, p2 = forward ? p_b : p_a, T1 = forward ? T_a : T_b;

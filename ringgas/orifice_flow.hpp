@@ -14,7 +14,7 @@
 namespace ringtwist::ringgas {
 
 struct GasProperties {
-  double gamma = 1.3;                 ///< ratio of specific heats (combustion gas)
+  double gamma = 1.3;  ///< ratio of specific heats (combustion gas)
   double gas_constant_J_per_kgK = 287.0;
   double discharge_coefficient = 0.65;  ///< K_c
 };
@@ -26,6 +26,7 @@ double critical_pressure_ratio(double gamma);
 
 /// Signed mass flow [kg/s] from side a to side b through area A [m^2]; each side's pressure
 /// [Pa] and temperature [K] (the upstream side's temperature is used).
-double orifice_mass_flow(double p_a, double T_a, double p_b, double T_b, double area_m2, const GasProperties& g);
+double orifice_mass_flow(double p_a, double T_a, double p_b, double T_b, double area_m2,
+                         const GasProperties& g);
 
 }  // namespace ringtwist::ringgas

@@ -18,8 +18,8 @@ struct CrankGeometry {
 /// Throws std::invalid_argument unless 0 < r < L.
 void validate(const CrankGeometry& g);
 
-double piston_distance_m(const CrankGeometry& g, double theta_rad);         ///< s
-double piston_distance_d1(const CrankGeometry& g, double theta_rad);        ///< ds/dtheta [m/rad]
-double piston_distance_d2(const CrankGeometry& g, double theta_rad);        ///< d2s/dtheta2 [m/rad^2]
+double piston_distance_m(const CrankGeometry& g, double theta_rad);   ///< s
+double piston_distance_d1(const CrankGeometry& g, double theta_rad);  ///< ds/dtheta [m/rad]
+double piston_distance_d2(const CrankGeometry& g, double theta_rad);  ///< d2s/dtheta2 [m/rad^2]
 
 }  // namespace ringtwist::ringgas

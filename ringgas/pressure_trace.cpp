@@ -1,5 +1,4 @@
 #include "ringgas/pressure_trace.hpp"
-#include "fea/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,21 +6,25 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "fea/number_text.hpp"
 #include "ringgas/piston_kinematics.hpp"
 
 namespace ringtwist::ringgas {
 
-
-PressureTrace::PressureTrace(std::vector<double> angle, std::vector<double> pressure, const std::string& source) {
-  if (angle.size() != pressure.size()) throw std::invalid_argument(source + ": angle and pressure counts differ");
-  if (angle.size() < 3) throw std::invalid_argument(source + ": a pressure trace needs at least 3 samples");
+PressureTrace::PressureTrace(std::vector<double> angle, std::vector<double> pressure,
+                             const std::string& source) {
+  if (angle.size() != pressure.size())
+    throw std::invalid_argument(source + ": angle and pressure counts differ");
+  if (angle.size() < 3)
+    throw std::invalid_argument(source + ": a pressure trace needs at least 3 samples");
   std::vector<std::pair<double, double>> s;
   for (std::size_t i = 0; i < angle.size(); ++i) {
     if (!std::isfinite(angle[i]) || !std::isfinite(pressure[i]))
       throw std::invalid_argument(source + ": non-finite value in sample " + std::to_string(i + 1));
     if (!(pressure[i] > 0.0))
-      throw std::invalid_argument(source + ": pressure must be > 0, got " + number_text(pressure[i]) + " Pa at " +
-                                  number_text(angle[i]) + " deg");
+      throw std::invalid_argument(source + ": pressure must be > 0, got " +
+                                  number_text(pressure[i]) + " Pa at " + number_text(angle[i]) +
+                                  " deg");
     double a = std::fmod(angle[i], 720.0);
     if (a < 0) a += 720.0;
     s.emplace_back(a, pressure[i]);
@@ -30,7 +33,8 @@ PressureTrace::PressureTrace(std::vector<double> angle, std::vector<double> pres
   for (const auto& [a, p] : s) {
     if (!angle_.empty() && std::abs(a - angle_.back()) < 1e-9) {
       if (std::abs(p - pressure_.back()) > 1e-6 * p)
-        throw std::invalid_argument(source + ": two different pressures at " + number_text(a) + " deg (mod 720)");
+        throw std::invalid_argument(source + ": two different pressures at " + number_text(a) +
+                                    " deg (mod 720)");
       continue;
     }
     angle_.push_back(a);
@@ -39,10 +43,15 @@ PressureTrace::PressureTrace(std::vector<double> angle, std::vector<double> pres
   double worst = 720.0 - angle_.back() + angle_.front();
   double at = angle_.back();
   for (std::size_t i = 1; i < angle_.size(); ++i)
-    if (angle_[i] - angle_[i - 1] > worst) { worst = angle_[i] - angle_[i - 1]; at = angle_[i - 1]; }
+    if (angle_[i] - angle_[i - 1] > worst) {
+      worst = angle_[i] - angle_[i - 1];
+      at = angle_[i - 1];
+    }
   if (worst > kMaxGap_deg)
-    throw std::invalid_argument(source + ": the trace does not cover the 720 deg cycle: no samples for " + number_text(worst) +
-                                " deg after " + number_text(at) + " deg (at most " + number_text(kMaxGap_deg) + " deg allowed)");
+    throw std::invalid_argument(source +
+                                ": the trace does not cover the 720 deg cycle: no samples for " +
+                                number_text(worst) + " deg after " + number_text(at) +
+                                " deg (at most " + number_text(kMaxGap_deg) + " deg allowed)");
 }
 
 double PressureTrace::pressure_Pa(double a) const {
@@ -58,33 +67,43 @@ double PressureTrace::pressure_Pa(double a) const {
     p1 = pressure_.front();
     if (j == 0) a += 720.0;
   } else {
-    a0 = angle_[j - 1]; a1 = angle_[j];
-    p0 = pressure_[j - 1]; p1 = pressure_[j];
+    a0 = angle_[j - 1];
+    a1 = angle_[j];
+    p0 = pressure_[j - 1];
+    p1 = pressure_[j];
   }
   return p0 + (p1 - p0) * (a - a0) / (a1 - a0);
 }
 
-double PressureTrace::peak_Pa() const { return *std::max_element(pressure_.begin(), pressure_.end()); }
+double PressureTrace::peak_Pa() const {
+  return *std::max_element(pressure_.begin(), pressure_.end());
+}
 
 PressureTrace generate_firing_trace(const FiringTraceParameters& p) {
   if (!(p.bore_m > 0) || !(p.stroke_m > 0) || !(p.rod_length_m > 0.5 * p.stroke_m))
     throw std::invalid_argument("firing trace: need bore > 0, stroke > 0, rod length > stroke/2");
   if (!(p.compression_ratio > 1.5 && p.compression_ratio < 30))
     throw std::invalid_argument("firing trace: compression ratio must be in (1.5, 30)");
-  if (!(p.manifold_pressure_Pa > 1e3)) throw std::invalid_argument("firing trace: manifold pressure must be > 1 kPa");
+  if (!(p.manifold_pressure_Pa > 1e3))
+    throw std::invalid_argument("firing trace: manifold pressure must be > 1 kPa");
   const double pi = std::numbers::pi;
   const CrankGeometry g{0.5 * p.stroke_m, p.rod_length_m};
   const double Ap = 0.25 * pi * p.bore_m * p.bore_m;
   const double Vd = Ap * p.stroke_m, Vc = Vd / (p.compression_ratio - 1.0);
   auto V = [&](double deg) { return Vc + Ap * piston_distance_m(g, deg * pi / 180.0); };
-  auto dV = [&](double deg) { return Ap * piston_distance_d1(g, deg * pi / 180.0) * pi / 180.0; };  // per deg
-  const double m_air = p.volumetric_efficiency * p.manifold_pressure_Pa * Vd / (p.gas_constant_J_per_kgK * p.intake_temperature_K);
-  const double Q = m_air / p.air_fuel_ratio * p.fuel_lower_heating_value_J_per_kg * p.heat_released_fraction;
+  auto dV = [&](double deg) {
+    return Ap * piston_distance_d1(g, deg * pi / 180.0) * pi / 180.0;
+  };  // per deg
+  const double m_air = p.volumetric_efficiency * p.manifold_pressure_Pa * Vd /
+                       (p.gas_constant_J_per_kgK * p.intake_temperature_K);
+  const double Q =
+      m_air / p.air_fuel_ratio * p.fuel_lower_heating_value_J_per_kg * p.heat_released_fraction;
   const double k = p.wiebe_m + 1.0;
   auto dQ = [&](double deg) {  // per deg
     const double x = (deg - p.spark_deg) / p.burn_duration_deg;
     if (x <= 0.0 || x >= 3.0) return 0.0;
-    return Q * p.wiebe_a * k / p.burn_duration_deg * std::pow(x, k - 1.0) * std::exp(-p.wiebe_a * std::pow(x, k));
+    return Q * p.wiebe_a * k / p.burn_duration_deg * std::pow(x, k - 1.0) *
+           std::exp(-p.wiebe_a * std::pow(x, k));
   };
   const double step = 0.25;
   std::vector<double> angle, pressure;
@@ -100,7 +119,9 @@ PressureTrace generate_firing_trace(const FiringTraceParameters& p) {
     } else if (a <= p.exhaust_opening_deg) {
       pr = pc;
       // RK2 step of the single-zone energy equation to the next angle.
-      auto f = [&](double th, double pp) { return -p.gamma * pp / V(th) * dV(th) + (p.gamma - 1.0) / V(th) * dQ(th); };
+      auto f = [&](double th, double pp) {
+        return -p.gamma * pp / V(th) * dV(th) + (p.gamma - 1.0) / V(th) * dQ(th);
+      };
       const double k1 = f(a, pc), k2 = f(a + step, pc + step * k1);
       pc += 0.5 * step * (k1 + k2);
       p_evo = pr;

@@ -13,7 +13,8 @@ class PressureTrace {
   /// Throws std::invalid_argument (naming `source`) for a trace that does not cover the cycle
   /// (a gap of more than kMaxGap_deg between samples, periodically), non-positive or
   /// non-finite pressures, or conflicting duplicate angles.
-  PressureTrace(std::vector<double> angle_deg, std::vector<double> pressure_Pa, const std::string& source = "trace");
+  PressureTrace(std::vector<double> angle_deg, std::vector<double> pressure_Pa,
+                const std::string& source = "trace");
 
   /// Pressure [Pa] at a crank angle [deg] (any value; the cycle repeats every 720 deg).
   [[nodiscard]] double pressure_Pa(double angle_deg) const;
@@ -43,7 +44,7 @@ struct FiringTraceParameters {
   double heat_released_fraction = 0.70;  ///< combustion efficiency x (1 - heat losses)
   double gamma = 1.3;
   double gas_constant_J_per_kgK = 287.0;
-  double spark_deg = 345.0;          ///< start of combustion (15 deg before firing TDC)
+  double spark_deg = 345.0;  ///< start of combustion (15 deg before firing TDC)
   double burn_duration_deg = 50.0;
   double wiebe_a = 5.0, wiebe_m = 2.0;
   double exhaust_opening_deg = 490.0;  ///< 130 deg after firing TDC

@@ -10,13 +10,14 @@ namespace ringtwist::ringgas {
 /// behind the ring minus the mean of the lands), clamped at 0. The force opposes the ring's
 /// sliding velocity along the liner, `v_up` (up positive); a tanh over kFrictionVelocity_m_s
 /// smooths the reversal at the dead centres.
-double liner_friction_N(double bore_m, double ring_height_m, double viscosity_Pa_s, double p_net_Pa, double v_up_m_s);
+double liner_friction_N(double bore_m, double ring_height_m, double viscosity_Pa_s, double p_net_Pa,
+                        double v_up_m_s);
 inline constexpr double kFrictionVelocity_m_s = 0.01;
 
 /// Squeeze-film damping (Eq. 14): S = -f_s mu v A b^2 (1/h_low^3 + 1/h_up^3), the films
 /// below and above the ring resisting its velocity v relative to the groove; h = gap + h_min.
-double squeeze_force_N(double f_s, double viscosity_Pa_s, double v_m_s, double wetted_area_m2, double radial_width_m,
-                       double gap_low_m, double gap_up_m, double min_film_m);
+double squeeze_force_N(double f_s, double viscosity_Pa_s, double v_m_s, double wetted_area_m2,
+                       double radial_width_m, double gap_low_m, double gap_up_m, double min_film_m);
 
 /// Adhesion (Eq. 15): Q = f_a p_atm A, the force needed to pull a seated ring off a flank.
 double adhesion_force_N(double f_a, double wetted_area_m2);
@@ -24,9 +25,9 @@ inline constexpr double kAtmosphere_Pa = 101325.0;
 
 struct CollapseInput {
   double p_above_Pa = 0, p_behind_Pa = 0, p_below_Pa = 0;  ///< p1, p2, p3
-  double tension_pressure_Pa = 0;                           ///< p_RT = 2 F_t / (D h)
-  double top_area_m2 = 0, bottom_area_m2 = 0;               ///< A1, A3
-  double inertia_force_N = 0;                               ///< m x'' (up positive)
+  double tension_pressure_Pa = 0;                          ///< p_RT = 2 F_t / (D h)
+  double top_area_m2 = 0, bottom_area_m2 = 0;              ///< A1, A3
+  double inertia_force_N = 0;                              ///< m x'' (up positive)
   double radius_m = 0, youngs_modulus_Pa = 0, I_in_plane_m4 = 0, ring_height_m = 0, end_gap_m = 0;
 };
 

@@ -48,8 +48,8 @@ double path_length(const std::vector<Point2>& poly, const std::vector<int>& path
 }
 
 // A face with pressure linear in arc length from p_start to p_end.
-void linear_face(Accumulator& acc, const std::vector<Point2>& poly, const std::vector<int>& path, double p_start,
-                 double p_end, double* area) {
+void linear_face(Accumulator& acc, const std::vector<Point2>& poly, const std::vector<int>& path,
+                 double p_start, double p_end, double* area) {
   const double L = path_length(poly, path);
   double s = 0;
   for (std::size_t k = 1; k < path.size(); ++k) {
@@ -68,8 +68,10 @@ FaceLoads face_pressure_loads(const RingSectionGeometry& g, const FacePressures&
   Accumulator acc{g, {}};
   const std::vector<Point2>& poly = g.polygon;
   const int n = static_cast<int>(poly.size());
-  linear_face(acc, poly, walk(g.inner_bottom, g.outer_bottom, n), p.behind_Pa, p.below_Pa, &acc.out.bottom_area_m2);
-  linear_face(acc, poly, walk(g.outer_top, g.inner_top, n), p.above_Pa, p.behind_Pa, &acc.out.top_area_m2);
+  linear_face(acc, poly, walk(g.inner_bottom, g.outer_bottom, n), p.behind_Pa, p.below_Pa,
+              &acc.out.bottom_area_m2);
+  linear_face(acc, poly, walk(g.outer_top, g.inner_top, n), p.above_Pa, p.behind_Pa,
+              &acc.out.top_area_m2);
   linear_face(acc, poly, walk(g.inner_top, g.inner_bottom, n), p.behind_Pa, p.behind_Pa, nullptr);
   // Outer face, split where it crosses the contact height.
   const std::vector<int> outer = walk(g.outer_bottom, g.outer_top, n);

@@ -51,15 +51,19 @@ FaceLoads face_pressure_loads(const RingSectionGeometry& g, const FacePressures&
 struct FaceLoadResponse {
   FaceLoads above, below, behind;  ///< per 1 Pa
   explicit FaceLoadResponse(const RingSectionGeometry& g)
-      : above(face_pressure_loads(g, {1.0, 0.0, 0.0})), below(face_pressure_loads(g, {0.0, 1.0, 0.0})),
+      : above(face_pressure_loads(g, {1.0, 0.0, 0.0})),
+        below(face_pressure_loads(g, {0.0, 1.0, 0.0})),
         behind(face_pressure_loads(g, {0.0, 0.0, 1.0})) {}
   FaceLoadResponse() = default;
   [[nodiscard]] FaceLoads operator()(const FacePressures& p) const {
     FaceLoads f;
-    f.axial_force_N = above.axial_force_N * p.above_Pa + below.axial_force_N * p.below_Pa + behind.axial_force_N * p.behind_Pa;
-    f.twisting_moment_Nm = above.twisting_moment_Nm * p.above_Pa + below.twisting_moment_Nm * p.below_Pa +
+    f.axial_force_N = above.axial_force_N * p.above_Pa + below.axial_force_N * p.below_Pa +
+                      behind.axial_force_N * p.behind_Pa;
+    f.twisting_moment_Nm = above.twisting_moment_Nm * p.above_Pa +
+                           below.twisting_moment_Nm * p.below_Pa +
                            behind.twisting_moment_Nm * p.behind_Pa;
-    f.radial_force_N = above.radial_force_N * p.above_Pa + below.radial_force_N * p.below_Pa + behind.radial_force_N * p.behind_Pa;
+    f.radial_force_N = above.radial_force_N * p.above_Pa + below.radial_force_N * p.below_Pa +
+                       behind.radial_force_N * p.behind_Pa;
     f.top_area_m2 = above.top_area_m2;
     f.bottom_area_m2 = above.bottom_area_m2;
     return f;

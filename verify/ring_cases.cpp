@@ -14,7 +14,9 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 using Eigen::Vector3d;
 
-double polygon_factor(int N) { return (kPi / N) / std::sin(kPi / N); }
+double polygon_factor(int N) {
+  return (kPi / N) / std::sin(kPi / N);
+}
 
 fea::Solution solve(RingFrame& ring) {
   fea::StaticSolver solver(std::move(ring.model));
@@ -22,12 +24,16 @@ fea::Solution solve(RingFrame& ring) {
 }
 
 // Tolerance for a curved problem at N elements: discretisation bound plus round-off.
-double curved_tolerance(int N) { return kCurvedErrorConstant / (double(N) * N) + kRoundOffTolerance; }
+double curved_tolerance(int N) {
+  return kCurvedErrorConstant / (double(N) * N) + kRoundOffTolerance;
+}
 
 // Observed order of convergence from the errors at N/2 and N elements.
-CaseResult order_row(const std::string& name, const std::function<double(int)>& fe, double limit, int N) {
+CaseResult order_row(const std::string& name, const std::function<double(int)>& fe, double limit,
+                     int N) {
   const double e1 = std::abs(fe(N / 2) - limit), e2 = std::abs(fe(N) - limit);
-  return compare(name, "observed order (N = " + std::to_string(N / 2) + ", " + std::to_string(N) + ")",
+  return compare(name,
+                 "observed order (N = " + std::to_string(N / 2) + ", " + std::to_string(N) + ")",
                  std::log2(e1 / e2), 2.0, 0.1, "straight elements: error ~ c/N^2");
 }
 }  // namespace
@@ -110,11 +116,13 @@ std::vector<CaseResult> ring_cases(const VerificationRing& v) {
 
   // 6.2 closed ring, uniform twisting moment m and uniform radial load q: exact N-gon.
   const double m = 1.0;  // [N m / m]
-  for (const auto& [label, sec] : {std::pair{"symmetric", s}, std::pair{"asymmetric", v.asymmetric()}}) {
+  for (const auto& [label, sec] :
+       {std::pair{"symmetric", s}, std::pair{"asymmetric", v.asymmetric()}}) {
     const double theory = m * R * R / (E * sec.I_rr_m4) * polygon_factor(N);
-    out.push_back(compare(std::string("closed ring, uniform twisting moment, ") + label + " section",
-                          "twist [rad]", closed_ring_twist_rad(v, sec, N, m), theory,
-                          kRoundOffTolerance, "SPEC 6.2: phi = m R^2/(E I_rr) (pi/N)/sin(pi/N)"));
+    out.push_back(
+        compare(std::string("closed ring, uniform twisting moment, ") + label + " section",
+                "twist [rad]", closed_ring_twist_rad(v, sec, N, m), theory, kRoundOffTolerance,
+                "SPEC 6.2: phi = m R^2/(E I_rr) (pi/N)/sin(pi/N)"));
   }
   const double q = 1000.0;  // [N/m]
   out.push_back(compare("closed ring, uniform radial load", "radial expansion [m]",
@@ -129,13 +137,15 @@ std::vector<CaseResult> ring_cases(const VerificationRing& v) {
     const double beta = E * I / (G * s.shear_area_r_m2 * R * R);
     const double u0 = q * std::pow(R, 4) / (E * I);
     auto delta_r = [&](double t) {
-      return u0 * ((1 + alpha) * (1 - std::cos(t) + 0.5 * t * std::sin(t)) + beta * 0.5 * t * std::sin(t));
+      return u0 * ((1 + alpha) * (1 - std::cos(t) + 0.5 * t * std::sin(t)) +
+                   beta * 0.5 * t * std::sin(t));
     };
     const SplitRingRadialResult fe = split_ring_radial(v, N, q);
     const double tol = curved_tolerance(N);
     const std::string ref = "Eq. 20 + axial/shear terms (uncoupled energy)";
-    out.push_back(compare("split ring, uniform radial load", "radial displacement at theta=pi/2 [m]",
-                          fe.radial_at_quarter_m, delta_r(kPi / 2), tol, ref));
+    out.push_back(compare("split ring, uniform radial load",
+                          "radial displacement at theta=pi/2 [m]", fe.radial_at_quarter_m,
+                          delta_r(kPi / 2), tol, ref));
     out.push_back(compare("split ring, uniform radial load", "radial displacement at theta=pi [m]",
                           fe.radial_at_gap_m, delta_r(kPi), tol, ref));
     const double area = 3 * kPi * q * std::pow(R, 5) / (E * I) * (1 + alpha + beta / 3);
@@ -144,8 +154,9 @@ std::vector<CaseResult> ring_cases(const VerificationRing& v) {
     const double gap = 3 * kPi * u0 * (1 + (alpha + beta) / 3);
     out.push_back(compare("split ring, uniform radial load", "gap change [m]", fe.gap_change_m, gap,
                           tol, "SPEC 6.3: 3 pi q R^4/(EI) [1 + (alpha+beta)/3]"));
-    out.push_back(order_row("split ring, uniform radial load, gap change",
-                            [&](int n) { return split_ring_radial(v, n, q).gap_change_m; }, gap, N));
+    out.push_back(order_row(
+        "split ring, uniform radial load, gap change",
+        [&](int n) { return split_ring_radial(v, n, q).gap_change_m; }, gap, N));
   }
 
   // 6.4 split ring out of plane: opposed axial forces P at the gap ends.
@@ -153,11 +164,12 @@ std::vector<CaseResult> ring_cases(const VerificationRing& v) {
     const double P = 1.0;
     const double theory = kPi * P * std::pow(R, 3) * (1 / (E * s.I_rr_m4) + 3 / (G * s.J_m4)) +
                           2 * kPi * P * R / (G * s.shear_area_z_m2);
-    out.push_back(compare("split ring, opposed axial forces at the gap", "relative axial displacement [m]",
-                          split_ring_out_of_plane_m(v, N, P), theory, curved_tolerance(N),
-                          "SPEC 6.4"));
-    out.push_back(order_row("split ring, out of plane",
-                            [&](int n) { return split_ring_out_of_plane_m(v, n, P); }, theory, N));
+    out.push_back(compare("split ring, opposed axial forces at the gap",
+                          "relative axial displacement [m]", split_ring_out_of_plane_m(v, N, P),
+                          theory, curved_tolerance(N), "SPEC 6.4"));
+    out.push_back(order_row(
+        "split ring, out of plane", [&](int n) { return split_ring_out_of_plane_m(v, n, P); },
+        theory, N));
   }
 
   // 6.5 closed ring, two diametral point loads P (compressive).
@@ -171,11 +183,14 @@ std::vector<CaseResult> ring_cases(const VerificationRing& v) {
     const double across = u0 * ((2 / kPi - 0.5) + (beta - alpha) / 2);
     const DiametralResult fe = diametral_loads(v, N, P);
     out.push_back(compare("closed ring, diametral loads", "diameter change along the loads [m]",
-                          fe.along_m, along, curved_tolerance(N), "SPEC 6.5 (Roark 9.2.1, straight limit)"));
+                          fe.along_m, along, curved_tolerance(N),
+                          "SPEC 6.5 (Roark 9.2.1, straight limit)"));
     out.push_back(compare("closed ring, diametral loads", "diameter change across the loads [m]",
-                          fe.across_m, across, curved_tolerance(N), "SPEC 6.5 (Roark 9.2.1, straight limit)"));
-    out.push_back(order_row("closed ring, diametral loads, along",
-                            [&](int n) { return diametral_loads(v, n, P).along_m; }, along, N));
+                          fe.across_m, across, curved_tolerance(N),
+                          "SPEC 6.5 (Roark 9.2.1, straight limit)"));
+    out.push_back(order_row(
+        "closed ring, diametral loads, along",
+        [&](int n) { return diametral_loads(v, n, P).along_m; }, along, N));
   }
   return out;
 }

@@ -88,9 +88,9 @@ void restrain_closed_ring_rigid_modes(RingFrame& ring) {
   const int N = static_cast<int>(ring.theta_rad.size());
   if (N % 4 != 0) throw fea::ModelError("closed ring restraints need N divisible by 4");
   using fea::Dof;
-  ring.model.restrain(0, Dof::Uy);          // tangential at theta = 0
-  ring.model.restrain(N / 4, Dof::Ux);      // tangential at theta = pi/2
-  ring.model.restrain(N / 2, Dof::Uy);      // tangential at theta = pi
+  ring.model.restrain(0, Dof::Uy);      // tangential at theta = 0
+  ring.model.restrain(N / 4, Dof::Ux);  // tangential at theta = pi/2
+  ring.model.restrain(N / 2, Dof::Uy);  // tangential at theta = pi
   for (int k : {0, N / 4, N / 2}) ring.model.restrain(k, Dof::Uz);
 }
 

@@ -21,12 +21,16 @@
 
 namespace ringtwist::viz {
 
-Image render_area_surface(const mesh::AreaMatrices& a, Flank which, const AreaSurfaceOptions& o, AreaSurfaceInfo* info) {
+Image render_area_surface(const mesh::AreaMatrices& a, Flank which, const AreaSurfaceOptions& o,
+                          AreaSurfaceInfo* info) {
   const auto& A = which == Flank::Above ? a.area_above_m2 : a.area_below_m2;
   const std::size_t nf = a.axial_force_N.size(), nm = a.twisting_moment_Nm.size();
   double amin = 1e300, amax = -1e300;
   for (const auto& row : A)
-    for (double v : row) { amin = std::min(amin, v * 1e6); amax = std::max(amax, v * 1e6); }
+    for (double v : row) {
+      amin = std::min(amin, v * 1e6);
+      amax = std::max(amax, v * 1e6);
+    }
   const double f0 = a.axial_force_N.front(), f1 = a.axial_force_N.back();
   const double m0 = a.twisting_moment_Nm.front(), m1 = a.twisting_moment_Nm.back();
   const double span = amax > amin ? amax - amin : 1.0;
@@ -37,15 +41,16 @@ Image render_area_surface(const mesh::AreaMatrices& a, Flank which, const AreaSu
   for (std::size_t i = 0; i < nf; ++i)
     for (std::size_t j = 0; j < nm; ++j) {
       const double v = A[i][j] * 1e6;
-      pts->InsertNextPoint((a.axial_force_N[i] - f0) / (f1 - f0), (a.twisting_moment_Nm[j] - m0) / (m1 - m0),
-                           0.6 * (v - amin) / span);
+      pts->InsertNextPoint((a.axial_force_N[i] - f0) / (f1 - f0),
+                           (a.twisting_moment_Nm[j] - m0) / (m1 - m0), 0.6 * (v - amin) / span);
       val->InsertNextValue(v);
     }
   vtkNew<vtkCellArray> quads;
   for (std::size_t i = 0; i + 1 < nf; ++i)
     for (std::size_t j = 0; j + 1 < nm; ++j) {
       const vtkIdType p = static_cast<vtkIdType>(i * nm + j);
-      const vtkIdType q[4] = {p, p + static_cast<vtkIdType>(nm), p + static_cast<vtkIdType>(nm) + 1, p + 1};
+      const vtkIdType q[4] = {p, p + static_cast<vtkIdType>(nm), p + static_cast<vtkIdType>(nm) + 1,
+                              p + 1};
       quads->InsertNextCell(4, q);
     }
   vtkNew<vtkPolyData> pd;
@@ -78,8 +83,10 @@ Image render_area_surface(const mesh::AreaMatrices& a, Flank which, const AreaSu
   axes->GetYAxesLinesProperty()->SetColor(0, 0, 0);
   axes->GetZAxesLinesProperty()->SetColor(0, 0, 0);
   ren->AddActor(axes);
-  add_text(ren, o.title.empty() ? std::string(which == Flank::Above ? "gas-flow area above the ring" : "gas-flow area below the ring")
-                                : o.title,
+  add_text(ren,
+           o.title.empty() ? std::string(which == Flank::Above ? "gas-flow area above the ring"
+                                                               : "gas-flow area below the ring")
+                           : o.title,
            0.02, 0.95, std::max(14, o.height / 40), kText, true);
   vtkCamera* cam = ren->GetActiveCamera();
   cam->SetFocalPoint(0.5, 0.5, 0.25);

@@ -21,21 +21,22 @@ namespace ringtwist::viz {
 
 namespace {
 constexpr std::array<std::array<unsigned char, 3>, 8> kPalette = {{{0, 0, 0},
-                                                                    {214, 39, 40},
-                                                                    {31, 119, 180},
-                                                                    {44, 160, 44},
-                                                                    {255, 127, 14},
-                                                                    {148, 103, 189},
-                                                                    {140, 86, 75},
-                                                                    {23, 190, 207}}};
+                                                                   {214, 39, 40},
+                                                                   {31, 119, 180},
+                                                                   {44, 160, 44},
+                                                                   {255, 127, 14},
+                                                                   {148, 103, 189},
+                                                                   {140, 86, 75},
+                                                                   {23, 190, 207}}};
 
 struct Series {
   std::string name;
   std::function<double(const ringgas::CycleRow&)> value;
 };
 
-Image chart(const ringgas::CycleResult& r, const std::vector<Series>& series, const std::string& title,
-            const std::string& y_title, bool log_y, const CyclePlotOptions& o) {
+Image chart(const ringgas::CycleResult& r, const std::vector<Series>& series,
+            const std::string& title, const std::string& y_title, bool log_y,
+            const CyclePlotOptions& o) {
   vtkNew<vtkTable> table;
   vtkNew<vtkDoubleArray> x;
   x->SetName("crank angle [deg]");
@@ -49,7 +50,8 @@ Image chart(const ringgas::CycleResult& r, const std::vector<Series>& series, co
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
     table->SetValue(static_cast<vtkIdType>(i), 0, r.rows[i].crank_angle_deg);
     for (std::size_t k = 0; k < series.size(); ++k)
-      table->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(k + 1), series[k].value(r.rows[i]));
+      table->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(k + 1),
+                      series[k].value(r.rows[i]));
   }
   OffscreenRenderer win(o.width, o.height);
   vtkNew<vtkContextView> view;
@@ -85,24 +87,31 @@ Image chart(const ringgas::CycleResult& r, const std::vector<Series>& series, co
 
 Image render_pressure_plot(const ringgas::CycleResult& r, const CyclePlotOptions& o) {
   std::vector<Series> s;
-  s.push_back({"chamber", [](const ringgas::CycleRow& row) { return row.chamber_pressure_Pa / 1e5; }});
+  s.push_back(
+      {"chamber", [](const ringgas::CycleRow& row) { return row.chamber_pressure_Pa / 1e5; }});
   for (std::size_t k = 0; k < r.volume_names.size(); ++k)
-    s.push_back({r.volume_names[k], [k](const ringgas::CycleRow& row) { return row.volume_pressure_Pa[k] / 1e5; }});
+    s.push_back({r.volume_names[k],
+                 [k](const ringgas::CycleRow& row) { return row.volume_pressure_Pa[k] / 1e5; }});
   return chart(r, s, "pressures", "pressure [bar]", o.log_pressure, o);
 }
 
-Image render_position_plot(const ringgas::CycleResult& r, const std::vector<std::string>& names, const CyclePlotOptions& o) {
+Image render_position_plot(const ringgas::CycleResult& r, const std::vector<std::string>& names,
+                           const CyclePlotOptions& o) {
   std::vector<Series> s;
   for (std::size_t k = 0; k < names.size(); ++k)
-    s.push_back({names[k], [k](const ringgas::CycleRow& row) { return row.rings[k].position_m * 1e6; }});
-  return chart(r, s, "ring positions (twist mode: scaled area ratio, Eq. 84)", "height above the lower flank [um]", false, o);
+    s.push_back(
+        {names[k], [k](const ringgas::CycleRow& row) { return row.rings[k].position_m * 1e6; }});
+  return chart(r, s, "ring positions (twist mode: scaled area ratio, Eq. 84)",
+               "height above the lower flank [um]", false, o);
 }
 
 Image render_flow_plot(const ringgas::CycleResult& r, const CyclePlotOptions& o) {
   std::vector<Series> s;
   for (std::size_t k = 0; k < r.paths.size(); ++k)
-    s.push_back({r.paths[k].name, [k](const ringgas::CycleRow& row) { return row.path_mass_flow_kg_s[k] * 1e3; }});
-  return chart(r, s, "mass flow rates (positive: toward the crankcase)", "mass flow [g/s]", false, o);
+    s.push_back({r.paths[k].name,
+                 [k](const ringgas::CycleRow& row) { return row.path_mass_flow_kg_s[k] * 1e3; }});
+  return chart(r, s, "mass flow rates (positive: toward the crankcase)", "mass flow [g/s]", false,
+               o);
 }
 
 }  // namespace ringtwist::viz

@@ -18,8 +18,8 @@ struct CyclePlotOptions {
 
 /// `ring_names` and `clearances_m` (side clearance of each ring) label the position plot.
 Image render_pressure_plot(const ringgas::CycleResult& r, const CyclePlotOptions& o);
-Image render_position_plot(const ringgas::CycleResult& r, const std::vector<std::string>& ring_names,
-                           const CyclePlotOptions& o);
+Image render_position_plot(const ringgas::CycleResult& r,
+                           const std::vector<std::string>& ring_names, const CyclePlotOptions& o);
 Image render_flow_plot(const ringgas::CycleResult& r, const CyclePlotOptions& o);
 
 }  // namespace ringtwist::viz

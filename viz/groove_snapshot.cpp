@@ -28,7 +28,8 @@ std::string fmt(const char* f, double v) {
 const mesh::SectionPosition& nearest(const mesh::RingPosition& p, double theta) {
   std::size_t best = 0;
   for (std::size_t i = 1; i < p.sections.size(); ++i)
-    if (std::abs(p.sections[i].theta_rad - theta) < std::abs(p.sections[best].theta_rad - theta)) best = i;
+    if (std::abs(p.sections[i].theta_rad - theta) < std::abs(p.sections[best].theta_rad - theta))
+      best = i;
   return p.sections[best];
 }
 
@@ -66,10 +67,13 @@ PanelGeometry panel_geometry(const SnapshotRing& r, const mesh::SectionPosition&
   return g;
 }
 
-double flank_y(double y_at_bore, double slope, double x_mm, double bore_mm) { return y_at_bore + slope * (x_mm - bore_mm); }
+double flank_y(double y_at_bore, double slope, double x_mm, double bore_mm) {
+  return y_at_bore + slope * (x_mm - bore_mm);
+}
 }  // namespace
 
-SnapshotRing snapshot_ring(const mesh::RingModel& model, const mesh::RingPosition& position, std::string name) {
+SnapshotRing snapshot_ring(const mesh::RingModel& model, const mesh::RingPosition& position,
+                           std::string name) {
   SnapshotRing r;
   r.name = name.empty() ? model.ring_case().name : std::move(name);
   r.section = model.section();
@@ -81,17 +85,21 @@ SnapshotRing snapshot_ring(const mesh::RingModel& model, const mesh::RingPositio
   return r;
 }
 
-Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const SnapshotOptions& o, SnapshotLayout* layout) {
+Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const SnapshotOptions& o,
+                             SnapshotLayout* layout) {
   if (rings.empty()) throw std::invalid_argument("snapshot: no rings to draw");
   for (const SnapshotRing& r : rings)
-    if (r.position.sections.empty()) throw std::invalid_argument("snapshot: ring " + r.name + " has no position");
+    if (r.position.sections.empty())
+      throw std::invalid_argument("snapshot: ring " + r.name + " has no position");
   std::vector<double> thetas = o.theta_rad;
-  if (thetas.empty()) thetas = {0.0, 0.5 * std::numbers::pi, rings.front().position.sections.back().theta_rad};
+  if (thetas.empty())
+    thetas = {0.0, 0.5 * std::numbers::pi, rings.front().position.sections.back().theta_rad};
   const int rows = static_cast<int>(rings.size()), cols = static_cast<int>(thetas.size());
   double m = o.magnification;
   if (m <= 0) {
     const SnapshotRing& r = rings.front();
-    m = std::max(1.0, std::round(0.2 * r.section.height_m / (r.groove.height_m - r.section.height_m)));
+    m = std::max(1.0,
+                 std::round(0.2 * r.section.height_m / (r.groove.height_m - r.section.height_m)));
   }
   OffscreenRenderer win(o.width, o.height);
   const double title_frac = 0.07;  // top strip for the title
@@ -113,19 +121,37 @@ Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const Snaps
       vtkRenderer* ren = win.add_viewport(x0, y0, x0 + panel_w, y1);
       // World window: from 0.6 mm inside the root to 0.9 mm beyond the bore, flanks +- 0.6 mm.
       const double xmin = root_mm - 0.6, xmax = bore_mm + 0.9;
-      const double ymin = std::min(g.y_lower, 0.0) - 0.6, ymax = std::max(g.y_upper, r.section.height_m * kMm) + 0.6;
+      const double ymin = std::min(g.y_lower, 0.0) - 0.6,
+                   ymax = std::max(g.y_upper, r.section.height_m * kMm) + 0.6;
       const double land_mm = bore_mm - 0.35;  // piston lands, short of the liner
       auto fy_l = [&](double x) { return flank_y(g.y_lower, g.slope_lower, x, bore_mm); };
       auto fy_u = [&](double x) { return flank_y(g.y_upper, g.slope_upper, x, bore_mm); };
-      add_filled_polygon(ren, {{xmin - 5, ymin - 5}, {land_mm, ymin - 5}, {land_mm, fy_l(land_mm)}, {xmin - 5, fy_l(xmin - 5)}},
+      add_filled_polygon(ren,
+                         {{xmin - 5, ymin - 5},
+                          {land_mm, ymin - 5},
+                          {land_mm, fy_l(land_mm)},
+                          {xmin - 5, fy_l(xmin - 5)}},
                          kPiston, -0.3);
-      add_filled_polygon(ren, {{xmin - 5, fy_u(xmin - 5)}, {land_mm, fy_u(land_mm)}, {land_mm, ymax + 5}, {xmin - 5, ymax + 5}},
+      add_filled_polygon(ren,
+                         {{xmin - 5, fy_u(xmin - 5)},
+                          {land_mm, fy_u(land_mm)},
+                          {land_mm, ymax + 5},
+                          {xmin - 5, ymax + 5}},
                          kPiston, -0.3);
-      add_filled_polygon(ren, {{xmin - 5, fy_l(xmin - 5)}, {root_mm, fy_l(root_mm)}, {root_mm, fy_u(root_mm)}, {xmin - 5, fy_u(xmin - 5)}},
+      add_filled_polygon(ren,
+                         {{xmin - 5, fy_l(xmin - 5)},
+                          {root_mm, fy_l(root_mm)},
+                          {root_mm, fy_u(root_mm)},
+                          {xmin - 5, fy_u(xmin - 5)}},
                          kPiston, -0.3);
-      add_filled_polygon(ren, {{bore_mm, ymin - 5}, {xmax + 5, ymin - 5}, {xmax + 5, ymax + 5}, {bore_mm, ymax + 5}}, kLiner, -0.3);
-      add_polyline(ren, {{xmin - 5, fy_l(xmin - 5)}, {land_mm, fy_l(land_mm)}}, kOutline, 2, false, -0.2);
-      add_polyline(ren, {{xmin - 5, fy_u(xmin - 5)}, {land_mm, fy_u(land_mm)}}, kOutline, 2, false, -0.2);
+      add_filled_polygon(
+          ren,
+          {{bore_mm, ymin - 5}, {xmax + 5, ymin - 5}, {xmax + 5, ymax + 5}, {bore_mm, ymax + 5}},
+          kLiner, -0.3);
+      add_polyline(ren, {{xmin - 5, fy_l(xmin - 5)}, {land_mm, fy_l(land_mm)}}, kOutline, 2, false,
+                   -0.2);
+      add_polyline(ren, {{xmin - 5, fy_u(xmin - 5)}, {land_mm, fy_u(land_mm)}}, kOutline, 2, false,
+                   -0.2);
       add_filled_polygon(ren, g.ring, kSteel, 0.0);
       add_polyline(ren, g.ring, kOutline, 2, true, 0.1);
       add_points(ren, g.contacts, kContact, std::max(6.0, o.height / 90.0), 0.3);
@@ -141,9 +167,12 @@ Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const Snaps
       cam->SetParallelScale(half_h);
       cam->SetClippingRange(1, 20);
       const int font = std::max(12, o.height / (45 * rows));
-      add_text(ren, r.name + "   theta = " + fmt("%.0f deg", thetas[j] * 180 / std::numbers::pi), 0.03, 0.91, font);
-      add_text(ren, "F = " + fmt("%.4g N", r.position.axial_force_N) + "   M = " + fmt("%.4g N m", r.position.twisting_moment_Nm) +
-                        "   twist = " + fmt("%.3g mrad", s.twist_rad * 1e3),
+      add_text(ren, r.name + "   theta = " + fmt("%.0f deg", thetas[j] * 180 / std::numbers::pi),
+               0.03, 0.91, font);
+      add_text(ren,
+               "F = " + fmt("%.4g N", r.position.axial_force_N) +
+                   "   M = " + fmt("%.4g N m", r.position.twisting_moment_Nm) +
+                   "   twist = " + fmt("%.3g mrad", s.twist_rad * 1e3),
                0.03, 0.03, font);
       // Pixel rows (from the top) where the camera puts the flanks at the panel's centre column.
       auto row = [&](double y) {

@@ -28,14 +28,16 @@ struct SnapshotRing {
 };
 
 /// Builds it from a solved model (model.solve(...) or model.inserted()).
-SnapshotRing snapshot_ring(const mesh::RingModel& model, const mesh::RingPosition& position, std::string name = "");
+SnapshotRing snapshot_ring(const mesh::RingModel& model, const mesh::RingPosition& position,
+                           std::string name = "");
 
 struct SnapshotOptions {
   int width = 1200, height = 900;
   /// Angles around the ring [rad]; empty: 0, pi/2 and the section nearest the gap.
   std::vector<double> theta_rad;
-  double magnification = 0.0;  ///< 0: chosen so that the side clearance shows as 20 % of the ring height
-  std::string title;           ///< e.g. "crank angle 97 deg"
+  double magnification =
+      0.0;            ///< 0: chosen so that the side clearance shows as 20 % of the ring height
+  std::string title;  ///< e.g. "crank angle 97 deg"
 };
 
 /// Where things landed, for checking pictures: per panel (ring-major), the pixel rows (from the

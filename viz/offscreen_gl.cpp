@@ -30,10 +30,19 @@ namespace ringtwist::viz {
 
 OffscreenContext::OffscreenContext(int width, int height) : width_(width), height_(height) {
   if (width < 16 || height < 16 || width > 16384 || height > 16384)
-    throw std::runtime_error("image size must be in [16, 16384] pixels, got " + std::to_string(width) + " x " +
-                             std::to_string(height));
-  const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 2, 0};
+    throw std::runtime_error("image size must be in [16, 16384] pixels, got " +
+                             std::to_string(width) + " x " + std::to_string(height));
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         24,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         3,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         2,
+                         0};
   context_ = OSMesaCreateContextAttribs(attribs, nullptr);
   if (!context_) throw std::runtime_error("OSMesa could not create a core-profile 3.2 context");
   buffer_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
@@ -45,7 +54,8 @@ OffscreenContext::~OffscreenContext() {
 }
 
 void OffscreenContext::make_current() {
-  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
+  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(), GL_UNSIGNED_BYTE,
+                         width_, height_))
     throw std::runtime_error("OSMesa could not make its context current");
 }
 

@@ -1,24 +1,25 @@
 #include "viz/offscreen_renderer.hpp"
 
+#include <unistd.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkImageData.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
+#include <vtkPointData.h>
 #include <vtkRenderer.h>
 #include <vtkUnsignedCharArray.h>
-#include <vtkPointData.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <filesystem>
 #include <set>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace ringtwist::viz {
 
 std::size_t Image::distinct_colours() const {
   std::set<unsigned int> c;
-  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3) c.insert((rgb[i] << 16) | (rgb[i + 1] << 8) | rgb[i + 2]);
+  for (std::size_t i = 0; i + 2 < rgb.size(); i += 3)
+    c.insert((rgb[i] << 16) | (rgb[i + 1] << 8) | rgb[i + 2]);
   return c.size();
 }
 
@@ -35,9 +36,12 @@ OffscreenRenderer::~OffscreenRenderer() {
   window_->Finalize();
 }
 
-vtkGenericOpenGLRenderWindow* OffscreenRenderer::window() { return window_; }
+vtkGenericOpenGLRenderWindow* OffscreenRenderer::window() {
+  return window_;
+}
 
-vtkRenderer* OffscreenRenderer::add_viewport(double x0, double y0, double x1, double y1, double r, double g, double b) {
+vtkRenderer* OffscreenRenderer::add_viewport(double x0, double y0, double x1, double y1, double r,
+                                             double g, double b) {
   vtkNew<vtkRenderer> ren;
   ren->SetViewport(x0, y0, x1, y1);
   ren->SetBackground(r, g, b);
@@ -62,7 +66,8 @@ Image OffscreenRenderer::capture() {
   out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
   auto* data = static_cast<unsigned char*>(img->GetScalarPointer());
   for (int y = 0; y < out.height; ++y)  // VTK's row 0 is the bottom
-    std::copy(data + 3 * static_cast<std::size_t>(y) * out.width, data + 3 * static_cast<std::size_t>(y + 1) * out.width,
+    std::copy(data + 3 * static_cast<std::size_t>(y) * out.width,
+              data + 3 * static_cast<std::size_t>(y + 1) * out.width,
               out.rgb.begin() + 3 * static_cast<std::size_t>(out.height - 1 - y) * out.width);
   return out;
 }
@@ -79,12 +84,14 @@ void write_png(const Image& image, const std::string& path) {
   const std::filesystem::path p(path);
   const std::filesystem::path dir = p.has_parent_path() ? p.parent_path() : ".";
   std::filesystem::create_directories(dir);
-  const std::filesystem::path tmp = dir / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()));
+  const std::filesystem::path tmp =
+      dir / ("." + p.filename().string() + ".tmp" + std::to_string(::getpid()));
   vtkNew<vtkPNGWriter> w;
   w->SetFileName(tmp.c_str());
   w->SetInputData(img);
   w->Write();
-  if (w->GetErrorCode() != 0 || !std::filesystem::exists(tmp)) throw std::runtime_error("cannot write " + path);
+  if (w->GetErrorCode() != 0 || !std::filesystem::exists(tmp))
+    throw std::runtime_error("cannot write " + path);
   std::filesystem::rename(tmp, p);
 }
 

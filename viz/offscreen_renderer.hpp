@@ -1,10 +1,10 @@
 #pragma once
 // A VTK render window on an OffscreenContext, read back as an RGB image and written as PNG.
-#include <string>
-#include <vector>
-
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
 
 #include "viz/offscreen_gl.hpp"
 
@@ -18,7 +18,9 @@ struct Image {
   int width = 0, height = 0;
   std::vector<unsigned char> rgb;  ///< 3 bytes per pixel, row-major from the top
 
-  [[nodiscard]] const unsigned char* pixel(int x, int y) const { return &rgb[3 * (static_cast<std::size_t>(y) * width + x)]; }
+  [[nodiscard]] const unsigned char* pixel(int x, int y) const {
+    return &rgb[3 * (static_cast<std::size_t>(y) * width + x)];
+  }
   /// Number of distinct colours (a blank image has one).
   [[nodiscard]] std::size_t distinct_colours() const;
 };
@@ -31,7 +33,8 @@ class OffscreenRenderer {
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
   /// A renderer covering [x0, x1] x [y0, y1] of the window (normalised, origin bottom-left).
-  vtkRenderer* add_viewport(double x0, double y0, double x1, double y1, double r = 1, double g = 1, double b = 1);
+  vtkRenderer* add_viewport(double x0, double y0, double x1, double y1, double r = 1, double g = 1,
+                            double b = 1);
   vtkGenericOpenGLRenderWindow* window();
   /// Renders and reads the pixels back.
   Image capture();

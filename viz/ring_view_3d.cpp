@@ -25,7 +25,8 @@ namespace ringtwist::viz {
 
 Image render_ring_3d(const SnapshotRing& ring, const RingViewOptions& o, RingViewInfo* info) {
   const std::vector<mesh::SectionPosition>& sec = ring.position.sections;
-  if (sec.size() < 2) throw std::invalid_argument("ring view: the position has fewer than 2 sections");
+  if (sec.size() < 2)
+    throw std::invalid_argument("ring view: the position has fewer than 2 sections");
   // Sections from -theta_end to theta_end (mirror image of the half ring: same twist).
   std::vector<const mesh::SectionPosition*> order;
   std::vector<double> theta;
@@ -57,7 +58,8 @@ Image render_ring_3d(const SnapshotRing& ring, const RingViewOptions& o, RingVie
   vtkNew<vtkCellArray> quads;
   for (std::size_t k = 0; k + 1 < order.size(); ++k)
     for (std::size_t v = 0; v < nv; ++v) {
-      const vtkIdType a = static_cast<vtkIdType>(k * nv + v), b = static_cast<vtkIdType>(k * nv + (v + 1) % nv);
+      const vtkIdType a = static_cast<vtkIdType>(k * nv + v),
+                      b = static_cast<vtkIdType>(k * nv + (v + 1) % nv);
       const vtkIdType q[4] = {a, b, b + static_cast<vtkIdType>(nv), a + static_cast<vtkIdType>(nv)};
       quads->InsertNextCell(4, q);
     }
@@ -67,12 +69,19 @@ Image render_ring_3d(const SnapshotRing& ring, const RingViewOptions& o, RingVie
   pd->GetPointData()->SetScalars(twist);
   double range[2];
   twist->GetRange(range);
-  if (range[1] - range[0] < 1e-9) { range[0] -= 1e-3; range[1] += 1e-3; }
+  if (range[1] - range[0] < 1e-9) {
+    range[0] -= 1e-3;
+    range[1] += 1e-3;
+  }
   OffscreenRenderer win(o.width, o.height);
   vtkRenderer* ren = win.add_viewport(0, 0, 1, 1);
-  const std::array<double, 2> bar_range = add_coloured_surface(ren, pd, range[0], range[1], "twist [mrad]", false);
-  add_text(ren, (o.title.empty() ? ring.name : o.title) + "   F = " + std::to_string(ring.position.axial_force_N).substr(0, 7) +
-                    " N, M = " + std::to_string(ring.position.twisting_moment_Nm).substr(0, 7) + " N m (end gap at -x)",
+  const std::array<double, 2> bar_range =
+      add_coloured_surface(ren, pd, range[0], range[1], "twist [mrad]", false);
+  add_text(ren,
+           (o.title.empty() ? ring.name : o.title) +
+               "   F = " + std::to_string(ring.position.axial_force_N).substr(0, 7) +
+               " N, M = " + std::to_string(ring.position.twisting_moment_Nm).substr(0, 7) +
+               " N m (end gap at -x)",
            0.02, 0.95, std::max(14, o.height / 45));
   vtkCamera* cam = ren->GetActiveCamera();
   cam->SetFocalPoint(0, 0, 0);

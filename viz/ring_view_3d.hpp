@@ -14,6 +14,7 @@ struct RingViewInfo {
   double twist_min_rad = 0.0, twist_max_rad = 0.0;  ///< the colour bar's range (= data range)
 };
 
-Image render_ring_3d(const SnapshotRing& ring, const RingViewOptions& o, RingViewInfo* info = nullptr);
+Image render_ring_3d(const SnapshotRing& ring, const RingViewOptions& o,
+                     RingViewInfo* info = nullptr);
 
 }  // namespace ringtwist::viz

@@ -5,13 +5,13 @@
 #include <vtkCellArray.h>
 #include <vtkCoordinate.h>
 #include <vtkLookupTable.h>
-#include <vtkScalarBarActor.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
@@ -24,7 +24,8 @@ vtkNew<vtkPoints> to_points(const std::vector<mesh::Point2>& p, double z) {
   return pts;
 }
 
-void add_actor(vtkRenderer* r, vtkPolyData* pd, const Colour& c, double line_width, double point_size) {
+void add_actor(vtkRenderer* r, vtkPolyData* pd, const Colour& c, double line_width,
+               double point_size) {
   vtkNew<vtkPolyDataMapper> m;
   m->SetInputData(pd);
   vtkNew<vtkActor> a;
@@ -40,7 +41,8 @@ void add_actor(vtkRenderer* r, vtkPolyData* pd, const Colour& c, double line_wid
 }
 }  // namespace
 
-void add_filled_polygon(vtkRenderer* r, const std::vector<mesh::Point2>& ccw, const Colour& c, double z) {
+void add_filled_polygon(vtkRenderer* r, const std::vector<mesh::Point2>& ccw, const Colour& c,
+                        double z) {
   const mesh::Triangulation t = mesh::triangulate(ccw);
   vtkNew<vtkPolyData> pd;
   pd->SetPoints(to_points(t.points, z));
@@ -53,8 +55,8 @@ void add_filled_polygon(vtkRenderer* r, const std::vector<mesh::Point2>& ccw, co
   add_actor(r, pd, c, 0, 0);
 }
 
-void add_polyline(vtkRenderer* r, const std::vector<mesh::Point2>& p, const Colour& c, double width, bool closed,
-                  double z) {
+void add_polyline(vtkRenderer* r, const std::vector<mesh::Point2>& p, const Colour& c, double width,
+                  bool closed, double z) {
   vtkNew<vtkPolyData> pd;
   pd->SetPoints(to_points(p, z));
   vtkNew<vtkCellArray> lines;
@@ -66,7 +68,8 @@ void add_polyline(vtkRenderer* r, const std::vector<mesh::Point2>& p, const Colo
   add_actor(r, pd, c, width, 0);
 }
 
-void add_points(vtkRenderer* r, const std::vector<mesh::Point2>& p, const Colour& c, double size_px, double z) {
+void add_points(vtkRenderer* r, const std::vector<mesh::Point2>& p, const Colour& c, double size_px,
+                double z) {
   if (p.empty()) return;
   vtkNew<vtkPolyData> pd;
   pd->SetPoints(to_points(p, z));
@@ -79,8 +82,8 @@ void add_points(vtkRenderer* r, const std::vector<mesh::Point2>& p, const Colour
   add_actor(r, pd, c, 0, size_px);
 }
 
-void add_text(vtkRenderer* r, const std::string& text, double x, double y, int font_px, const Colour& c, bool bold,
-              bool centred) {
+void add_text(vtkRenderer* r, const std::string& text, double x, double y, int font_px,
+              const Colour& c, bool bold, bool centred) {
   vtkNew<vtkTextActor> t;
   t->SetInput(text.c_str());
   t->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
@@ -96,8 +99,8 @@ void add_text(vtkRenderer* r, const std::string& text, double x, double y, int f
   r->AddActor2D(t);
 }
 
-std::array<double, 2> add_coloured_surface(vtkRenderer* r, vtkPolyData* surface, double lo, double hi,
-                                           const std::string& bar_title, bool edges) {
+std::array<double, 2> add_coloured_surface(vtkRenderer* r, vtkPolyData* surface, double lo,
+                                           double hi, const std::string& bar_title, bool edges) {
   vtkNew<vtkLookupTable> lut;
   lut->SetHueRange(0.667, 0.0);  // blue (low) to red (high)
   lut->SetTableRange(lo, hi);

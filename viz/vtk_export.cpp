@@ -1,5 +1,6 @@
 #include "viz/vtk_export.hpp"
 
+#include <unistd.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -17,7 +18,6 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "mesh/polygon.hpp"
 
@@ -45,7 +45,8 @@ void write_atomically(vtkXMLWriter* w, const std::string& path) {
 }
 }  // namespace
 
-void write_ring_vtu(const mesh::RingModel& model, const mesh::RingPosition& position, const std::string& path) {
+void write_ring_vtu(const mesh::RingModel& model, const mesh::RingPosition& position,
+                    const std::string& path) {
   const fea::Model& fe = model.fe_model();
   const Eigen::VectorXd& u = model.last_displacement();
   vtkNew<vtkPoints> pts;
@@ -99,7 +100,8 @@ void write_ring_vtu(const mesh::RingModel& model, const mesh::RingPosition& posi
       const mesh::Point2 d = p - c;
       const double r = model.inner_radius_m() + p.x(), z = model.bottom_offset_m() + p.y();
       ids.push_back(pts->InsertNextPoint(r * ct, r * st, z));
-      const double ur = s.centroid_dr_m - s.twist_rad * d.y(), uz = s.centroid_dz_m + s.twist_rad * d.x();
+      const double ur = s.centroid_dr_m - s.twist_rad * d.y(),
+                   uz = s.centroid_dz_m + s.twist_rad * d.x();
       disp->InsertNextTuple3(ur * ct, ur * st, uz);
       twist->InsertNextValue(s.twist_rad);
       contact->InsertNextValue(0);
@@ -121,9 +123,11 @@ void write_pvd(const std::vector<SeriesEntry>& entries, const std::string& path)
   const fs::path tmp = temp_beside(path);
   {
     std::ofstream out(tmp);
-    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  "
+           "<Collection>\n";
     for (const SeriesEntry& e : entries)
-      out << "    <DataSet timestep=\"" << e.crank_angle_deg << "\" group=\"\" part=\"0\" file=\"" << e.file << "\"/>\n";
+      out << "    <DataSet timestep=\"" << e.crank_angle_deg << "\" group=\"\" part=\"0\" file=\""
+          << e.file << "\"/>\n";
     out << "  </Collection>\n</VTKFile>\n";
     if (!out) throw std::runtime_error("cannot write " + path);
   }
@@ -131,7 +135,8 @@ void write_pvd(const std::vector<SeriesEntry>& entries, const std::string& path)
 }
 
 void write_area_matrices_vts(const mesh::AreaMatrices& a, const std::string& path) {
-  const int nf = static_cast<int>(a.axial_force_N.size()), nm = static_cast<int>(a.twisting_moment_Nm.size());
+  const int nf = static_cast<int>(a.axial_force_N.size()),
+            nm = static_cast<int>(a.twisting_moment_Nm.size());
   vtkNew<vtkStructuredGrid> g;
   g->SetDimensions(nf, nm, 1);
   vtkNew<vtkPoints> pts;

@@ -18,7 +18,8 @@
 namespace ringtwist::viz {
 
 /// The ring of `model` at its last solve (`position` = that solve's result).
-void write_ring_vtu(const mesh::RingModel& model, const mesh::RingPosition& position, const std::string& path);
+void write_ring_vtu(const mesh::RingModel& model, const mesh::RingPosition& position,
+                    const std::string& path);
 
 struct SeriesEntry {
   double crank_angle_deg = 0.0;

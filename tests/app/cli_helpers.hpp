@@ -37,7 +37,8 @@ inline CommandResult run_ringtwist(const std::string& args) {
 
 /// An empty directory under the system's temporary directory, unique to this process.
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / ("ringtwist_" + name + std::to_string(::getpid()));
+  const std::filesystem::path p =
+      std::filesystem::temp_directory_path() / ("ringtwist_" + name + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p;

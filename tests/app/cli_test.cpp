@@ -1,12 +1,12 @@
 // End-to-end runs of the ringtwist command line.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <string>
 
 #include "cli_helpers.hpp"
@@ -15,9 +15,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args) { return ringtwist::test::run_ringtwist(args).status; }
+int run(const std::string& args) {
+  return ringtwist::test::run_ringtwist(args).status;
+}
 
-fs::path temp_dir(const std::string& name) { return ringtwist::test::fresh_dir("cli_" + name); }
+fs::path temp_dir(const std::string& name) {
+  return ringtwist::test::fresh_dir("cli_" + name);
+}
 
 TEST(Cli, VerifyWritesAllPassingCasesAsJson) {
   const fs::path dir = temp_dir("verify");

@@ -24,12 +24,14 @@ const auto& run = ringtwist::test::run_ringtwist;
 const auto& read = ringtwist::test::read_text;
 
 void replace_all(std::string& s, const std::string& from, const std::string& to) {
-  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
 }
 
 // The shipped engine case in `dir`, ring cases by absolute path, every ring in no-twist mode
 // (no area matrices to compute), with optional extra edits.
-fs::path engine_case(const fs::path& dir, const std::string& from = "", const std::string& to = "") {
+fs::path engine_case(const fs::path& dir, const std::string& from = "",
+                     const std::string& to = "") {
   std::string text = read(fs::path(kCasesDir) / "engine_5p4_v8_2000rpm.toml");
   replace_all(text, "case = \"", "case = \"" + std::string(kCasesDir) + "/");
   replace_all(text, "mode = \"twist\"", "mode = \"no_twist\"");
@@ -45,18 +47,19 @@ fs::path engine_case(const fs::path& dir, const std::string& from = "", const st
 
 TEST(CycleCli, WritesCycleCsvSummaryAndPositions) {
   const fs::path dir = fresh_dir("ok");
-  const CommandResult r = run("cycle " + engine_case(dir).string() + " --out " + (dir / "out").string() +
-                              " --positions 58,97,346,493");
+  const CommandResult r = run("cycle " + engine_case(dir).string() + " --out " +
+                              (dir / "out").string() + " --positions 58,97,346,493");
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json s = nlohmann::json::parse(read(dir / "out" / "summary.json"));
-  for (const char* k : {"cycles", "converged", "blowby_kg_per_cycle", "blowby_L_per_min", "backflow_kg_per_cycle",
-                        "paths", "mass_residual_rel"})
+  for (const char* k : {"cycles", "converged", "blowby_kg_per_cycle", "blowby_L_per_min",
+                        "backflow_kg_per_cycle", "paths", "mass_residual_rel"})
     EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_TRUE(s["converged"].get<bool>());
   EXPECT_LE(s["mass_residual_rel"].get<double>(), 1e-9);
   // Blow-by in normal litres per minute from kg per cycle: rho_n = 101325 / (287 x 273.15).
   const double rho_n = 101325.0 / (287.0 * 273.15);
-  EXPECT_NEAR(s["blowby_L_per_min"].get<double>(), s["blowby_kg_per_cycle"].get<double>() / rho_n * 1000 * 1000,
+  EXPECT_NEAR(s["blowby_L_per_min"].get<double>(),
+              s["blowby_kg_per_cycle"].get<double>() / rho_n * 1000 * 1000,
               1e-9 * s["blowby_L_per_min"].get<double>());
   const std::string csv = read(dir / "out" / "cycle.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1440);  // header + 720 deg / 0.5 deg
@@ -81,7 +84,8 @@ class CycleCliBadInput : public ::testing::TestWithParam<BadInput> {};
 TEST_P(CycleCliBadInput, IsAClearErrorAndWritesNothing) {
   const BadInput& b = GetParam();
   const fs::path dir = fresh_dir(b.what);
-  std::ofstream(dir / "short.csv") << "crank_angle_deg,pressure_kPa\n0,100\n90,150\n180,120\n360,3000\n";
+  std::ofstream(dir / "short.csv")
+      << "crank_angle_deg,pressure_kPa\n0,100\n90,150\n180,120\n360,3000\n";
   // Valid area matrices, but of another ring (the second ring's height and groove).
   std::ofstream(dir / "foreign.json")
       << R"({"axial_force_N":[-1,1],"twisting_moment_Nm":[-1,1],"area_above_m2":[[0,0],[0,0]],)"
@@ -100,9 +104,10 @@ TEST_P(CycleCliBadInput, IsAClearErrorAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, CycleCliBadInput,
     ::testing::Values(
-        BadInput{"missing_trace", "source = \"generated\"", "source = \"trace\"\ntrace_file = \"nope.csv\"",
-                 "nope.csv"},
-        BadInput{"short_trace", "source = \"generated\"", "source = \"trace\"\ntrace_file = \"short.csv\"",
+        BadInput{"missing_trace", "source = \"generated\"",
+                 "source = \"trace\"\ntrace_file = \"nope.csv\"", "nope.csv"},
+        BadInput{"short_trace", "source = \"generated\"",
+                 "source = \"trace\"\ntrace_file = \"short.csv\"",
                  "does not cover the 720 deg cycle"},
         BadInput{"negative_volume", "groove_volume_mm3 = 120        # behind the ring",
                  "groove_volume_mm3 = -120", "rings[0].groove_volume_mm3"},
@@ -110,7 +115,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"foreign_matrices", "mode = \"no_twist\"\nend_gap_area_mm2 = 0.09",
                  "mode = \"twist\"\nareas_file = \"foreign.json\"\nend_gap_area_mm2 = 0.09",
                  "different ring"},
-        BadInput{"unknown_field", "speed_rpm = 2000", "speed_rpm = 2000\nsped_rpm = 2000", "engine.sped_rpm"}),
+        BadInput{"unknown_field", "speed_rpm = 2000", "speed_rpm = 2000\nsped_rpm = 2000",
+                 "engine.sped_rpm"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return std::string(i.param.what); });
 
 }  // namespace

@@ -4,11 +4,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <cctype>
 #include <sstream>
 #include <string>
 
@@ -49,7 +49,8 @@ TEST(RingCli, AreasWritesJsonAndCsvForTheShippedCase) {
   const fs::path out = fresh_dir("areas");
   const fs::path dir = fresh_dir("areas_case");
   // A coarse grid keeps the test quick; the shipped grid is exercised by scripts/main.sh.
-  const fs::path c = edited_case(dir, "LINE:axial_force_N =", "axial_force_N = [-160.0, 0.0, 160.0]");
+  const fs::path c =
+      edited_case(dir, "LINE:axial_force_N =", "axial_force_N = [-160.0, 0.0, 160.0]");
   const CommandResult r = run("areas " + c.string() + " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(read(out / "areas.json"));
@@ -57,7 +58,8 @@ TEST(RingCli, AreasWritesJsonAndCsvForTheShippedCase) {
   ASSERT_EQ(j["twisting_moment_Nm"].size(), 41u);
   ASSERT_EQ(j["area_above_m2"].size(), 3u);
   ASSERT_EQ(j["area_above_m2"][0].size(), 41u);
-  const double full = j["side_clearance_m"].get<double>() * j["throat_circumference_m"].get<double>();
+  const double full =
+      j["side_clearance_m"].get<double>() * j["throat_circumference_m"].get<double>();
   EXPECT_NEAR(j["side_clearance_m"].get<double>(), 0.03e-3, 1e-12);
   // Pushed down at M = 0 (index 20 of the shipped moment grid): open above, closed below;
   // pushed up: the reverse.
@@ -73,13 +75,15 @@ TEST(RingCli, AreasWritesJsonAndCsvForTheShippedCase) {
 TEST(RingCli, PositionPrintsAndWritesTheRingPosition) {
   const fs::path out = fresh_dir("position");
   const std::string c = std::string(kCasesDir) + "/second_ring_taper_bevel.toml";
-  const CommandResult r = run("position " + c + " --force 10.47 --moment 0.2276 --json " + (out / "p.json").string());
+  const CommandResult r =
+      run("position " + c + " --force 10.47 --moment 0.2276 --json " + (out / "p.json").string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("gap_outer_top_m"), std::string::npos);
   const nlohmann::json j = nlohmann::json::parse(read(out / "p.json"));
   EXPECT_EQ(j["sections"].size(), 181u);
-  for (const char* k : {"theta_rad", "twist_rad", "centroid_dr_m", "centroid_dz_m", "gap_outer_top_m",
-                        "gap_inner_top_m", "gap_outer_bottom_m", "gap_inner_bottom_m"})
+  for (const char* k :
+       {"theta_rad", "twist_rad", "centroid_dr_m", "centroid_dz_m", "gap_outer_top_m",
+        "gap_inner_top_m", "gap_outer_bottom_m", "gap_inner_bottom_m"})
     EXPECT_TRUE(j["sections"][0].contains(k)) << k;
   EXPECT_GT(j["contact_iterations"].get<int>(), 0);
   EXPECT_GT(j["area_below_m2"].get<double>(), 0.0);
@@ -106,7 +110,8 @@ TEST_P(RingCliBadInput, IsAClearErrorAndWritesNothing) {
   EXPECT_NE(r.output.find(b.field), std::string::npos) << r.output;
   const std::size_t at = r.output.find("case.toml:");
   ASSERT_NE(at, std::string::npos) << r.output;
-  EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(r.output[at + 10]))) << "no line number: " << r.output;
+  EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(r.output[at + 10])))
+      << "no line number: " << r.output;
   EXPECT_FALSE(fs::exists(out)) << "output written for bad input";
   fs::remove_all(dir);
 }
@@ -114,25 +119,32 @@ TEST_P(RingCliBadInput, IsAClearErrorAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, RingCliBadInput,
     ::testing::Values(
-        BadInput{"ring_higher_than_groove", "height_mm = 1.53", "height_mm = 1.45", "groove.height_mm"},
+        BadInput{"ring_higher_than_groove", "height_mm = 1.53", "height_mm = 1.45",
+                 "groove.height_mm"},
         BadInput{"negative_modulus", "youngs_modulus_GPa = 160", "youngs_modulus_GPa = -160",
                  "material.youngs_modulus_GPa"},
-        BadInput{"grid_of_one_point", "LINE:axial_force_N =", "axial_force_N = { min = -160.0, max = 160.0, points = 1 }",
+        BadInput{"grid_of_one_point", "LINE:axial_force_N =",
+                 "axial_force_N = { min = -160.0, max = 160.0, points = 1 }",
                  "areas.axial_force_N.points"},
         BadInput{"grid_not_increasing", "LINE:axial_force_N =", "axial_force_N = [0.0, 10.0, 5.0]",
                  "areas.axial_force_N"},
-        BadInput{"unknown_field", "radial_width_mm = 3.7", "radial_width_mm = 3.7\nradial_widht_mm = 3.7",
-                 "ring.radial_widht_mm"},
-        BadInput{"self_intersecting_polygon",
-                 "radial_width_mm = 3.7\nheight_mm = 1.50\nend_gap_mm = 0.20            # installed (closed) end gap\n\n"
-                 "[ring.face]\nshape = \"barrel\"             # \"flat\", \"taper\" or \"barrel\"\n"
-                 "barrel_drop_mm = 0.008       # radial recess of both face edges from the apex\n"
-                 "barrel_apex_height_mm = 0.75 # apex at mid-height: no twisting moment from ring tension",
-                 "end_gap_mm = 0.2\n[ring.polygon]\npoints_mm = [[0, 0], [3.7, 1.5], [3.7, 0], [0, 1.5]]\nouter_top = 1\n"
-                 "outer_bottom = 2\ninner_top = 3\ninner_bottom = 0\nliner_contact_mm = [3.7, 0.75]",
-                 "ring.polygon.points_mm"},
+        BadInput{"unknown_field", "radial_width_mm = 3.7",
+                 "radial_width_mm = 3.7\nradial_widht_mm = 3.7", "ring.radial_widht_mm"},
+        BadInput{
+            "self_intersecting_polygon",
+            "radial_width_mm = 3.7\nheight_mm = 1.50\nend_gap_mm = 0.20            # installed "
+            "(closed) end gap\n\n"
+            "[ring.face]\nshape = \"barrel\"             # \"flat\", \"taper\" or \"barrel\"\n"
+            "barrel_drop_mm = 0.008       # radial recess of both face edges from the apex\n"
+            "barrel_apex_height_mm = 0.75 # apex at mid-height: no twisting moment from ring "
+            "tension",
+            "end_gap_mm = 0.2\n[ring.polygon]\npoints_mm = [[0, 0], [3.7, 1.5], [3.7, 0], [0, "
+            "1.5]]\nouter_top = 1\n"
+            "outer_bottom = 2\ninner_top = 3\ninner_bottom = 0\nliner_contact_mm = [3.7, 0.75]",
+            "ring.polygon.points_mm"},
         BadInput{"bad_shape_name", "shape = \"barrel\"", "shape = \"round\"", "ring.face.shape"},
-        BadInput{"toml_syntax", "poisson_ratio = 0.28", "poisson_ratio = = 0.28", "TOML syntax error"}),
+        BadInput{"toml_syntax", "poisson_ratio = 0.28", "poisson_ratio = = 0.28",
+                 "TOML syntax error"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return std::string(i.param.what); });
 
 TEST(RingCli, MissingCaseFileFails) {

@@ -35,7 +35,8 @@ TEST(BeamElement, LocalStiffnessIsSymmetric) {
 
 TEST(BeamElement, GlobalStiffnessHasSixRigidBodyModesAndRankSix) {
   const Eigen::Vector3d xi(0.1, -0.2, 0.3), xj(0.5, 0.4, -0.1);
-  const Matrix12 K = global_beam_stiffness(test_section(), steel(), xi, xj, Eigen::Vector3d(0.2, 1.0, 0.4));
+  const Matrix12 K =
+      global_beam_stiffness(test_section(), steel(), xi, xj, Eigen::Vector3d(0.2, 1.0, 0.4));
   EXPECT_LT((K - K.transpose()).norm(), 1e-13 * K.norm());
   // Every rigid-body motion produces zero force (scaled by the stiffness magnitude).
   const Eigen::Matrix<double, 12, 6> R = rigid_modes(xi, xj);
@@ -43,7 +44,8 @@ TEST(BeamElement, GlobalStiffnessHasSixRigidBodyModesAndRankSix) {
   // ... and nothing else does: exactly six positive eigenvalues.
   Eigen::SelfAdjointEigenSolver<Matrix12> eig(K);
   int positive = 0;
-  for (int i = 0; i < 12; ++i) positive += eig.eigenvalues()[i] > 1e-9 * eig.eigenvalues().maxCoeff();
+  for (int i = 0; i < 12; ++i)
+    positive += eig.eigenvalues()[i] > 1e-9 * eig.eigenvalues().maxCoeff();
   EXPECT_EQ(positive, 6);
   EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-9 * eig.eigenvalues().maxCoeff());
 }

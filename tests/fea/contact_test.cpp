@@ -88,7 +88,8 @@ void expect_complementarity(const Model& m, const Solution& s, double tol) {
   for (std::size_t i = 0; i < m.springs().size(); ++i) {
     const double p = spring_penetration(m.springs()[i], s.displacement);
     if (s.contact.active[i]) {
-      EXPECT_GE(s.spring_force_N[i], -m.springs()[i].stiffness_N_per_m * tol) << "spring " << i << " pulls";
+      EXPECT_GE(s.spring_force_N[i], -m.springs()[i].stiffness_N_per_m * tol)
+          << "spring " << i << " pulls";
     } else {
       EXPECT_LE(p, tol) << "open spring " << i << " penetrates";
       EXPECT_EQ(s.spring_force_N[i], 0.0);
@@ -157,7 +158,8 @@ TEST(Contact, LoadThatLiftsTheModelOffItsSupportsIsAMechanism) {
     StaticSolver(m).solve();
     FAIL() << "expected MechanismError";
   } catch (const MechanismError& e) {
-    EXPECT_NE(std::string(e.what()).find("translation along (0, 1, 0)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("translation along (0, 1, 0)"), std::string::npos)
+        << e.what();
   }
 }
 

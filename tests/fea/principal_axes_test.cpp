@@ -36,7 +36,8 @@ TEST(PrincipalAxes, PrincipalMomentsAreStationaryAndConserveTheTrace) {
   const PrincipalAxes2D p = principal_axes(Irr, Izz, Irz);
   const double h = 1e-6;
   const double d = (second_moment_about_axis(Irr, Izz, Irz, p.angle_rad + h) -
-                    second_moment_about_axis(Irr, Izz, Irz, p.angle_rad - h)) / (2 * h);
+                    second_moment_about_axis(Irr, Izz, Irz, p.angle_rad - h)) /
+                   (2 * h);
   EXPECT_NEAR(d, 0.0, 1e-8);
   EXPECT_NEAR(p.I1_m4 + p.I2_m4, Irr + Izz, 1e-14);
   EXPECT_NEAR(p.I1_m4 * p.I2_m4, Irr * Izz - Irz * Irz, 1e-12);

@@ -45,7 +45,8 @@ TEST(RigidBodyCheck, MissingTorsionRestraintIsNamed) {
     StaticSolver(m).solve();
     FAIL() << "expected MechanismError";
   } catch (const MechanismError& e) {
-    EXPECT_NE(std::string(e.what()).find("rotation about axis (1, 0, 0)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rotation about axis (1, 0, 0)"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -44,9 +44,12 @@ TEST(RigidLink, ExactLinkMatchesTheClosedForm) {
 }
 
 TEST(RigidLink, StiffBeamTiesConvergeToTheExactLink) {
-  const double exact = StaticSolver(arm_model(TieMethod::ExactConstraint, 1.0)).solve().translation(2).y();
-  const double e3 = std::abs(StaticSolver(arm_model(TieMethod::StiffBeam, 1e3)).solve().translation(2).y() - exact);
-  const double e5 = std::abs(StaticSolver(arm_model(TieMethod::StiffBeam, 1e5)).solve().translation(2).y() - exact);
+  const double exact =
+      StaticSolver(arm_model(TieMethod::ExactConstraint, 1.0)).solve().translation(2).y();
+  const double e3 = std::abs(
+      StaticSolver(arm_model(TieMethod::StiffBeam, 1e3)).solve().translation(2).y() - exact);
+  const double e5 = std::abs(
+      StaticSolver(arm_model(TieMethod::StiffBeam, 1e5)).solve().translation(2).y() - exact);
   EXPECT_LT(e3, 1e-3 * std::abs(exact));
   // The tie's own compliance scales as 1/factor: 100x stiffer, about 100x closer.
   EXPECT_NEAR(e3 / e5, 100.0, 5.0);
@@ -57,9 +60,9 @@ TEST(RigidLink, ReactionsIncludeForcesCarriedThroughTheLink) {
   StaticSolver solver(m);
   const Eigen::VectorXd f = m.load_vector();
   const Eigen::VectorXd r = solver.reactions(solver.solve(f), f);
-  EXPECT_NEAR(r[1], -kF, 1e-9 * kF);         // clamp force along y
-  EXPECT_NEAR(r[3], kArm * kF, 1e-9 * kF);   // clamp torsion balances -a F
-  EXPECT_NEAR(r[5], -kL * kF, 1e-9 * kF);    // clamp bending moment about z
+  EXPECT_NEAR(r[1], -kF, 1e-9 * kF);        // clamp force along y
+  EXPECT_NEAR(r[3], kArm * kF, 1e-9 * kF);  // clamp torsion balances -a F
+  EXPECT_NEAR(r[5], -kL * kF, 1e-9 * kF);   // clamp bending moment about z
 }
 
 TEST(RigidLink, InvalidLinksAreErrors) {
@@ -78,8 +81,9 @@ TEST(RigidLink, InvalidLinksAreErrors) {
   Model z;
   z.add_node({0, 0, 0});
   z.add_node({0, 0, 0});
-  EXPECT_THROW(z.add_rigid_tie(0, 1, TieMethod::StiffBeam, StiffTieOptions{test_section(), steel(), 1e3}),
-               ModelError);  // a stiff beam needs a length
+  EXPECT_THROW(
+      z.add_rigid_tie(0, 1, TieMethod::StiffBeam, StiffTieOptions{test_section(), steel(), 1e3}),
+      ModelError);  // a stiff beam needs a length
 }
 
 }  // namespace

@@ -30,7 +30,8 @@ Model space_frame(const Eigen::Matrix3d& Q, const Vector3d& shift) {
 }
 
 TEST(StaticSolver, ResultsRotateWithTheModel) {
-  const Solution a = StaticSolver(space_frame(Eigen::Matrix3d::Identity(), Vector3d::Zero())).solve();
+  const Solution a =
+      StaticSolver(space_frame(Eigen::Matrix3d::Identity(), Vector3d::Zero())).solve();
   const Eigen::Matrix3d Q = test::test_rotation();
   const Solution b = StaticSolver(space_frame(Q, Vector3d(1, 2, 3))).solve();
   for (int n = 0; n < 5; ++n) {

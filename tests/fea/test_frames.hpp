@@ -8,7 +8,9 @@
 
 namespace ringtwist::test {
 
-inline fea::Material steel() { return fea::Material{2.1e11, 0.3, 7850.0}; }
+inline fea::Material steel() {
+  return fea::Material{2.1e11, 0.3, 7850.0};
+}
 
 inline fea::SectionProperties test_section() {
   fea::SectionProperties s;

@@ -57,7 +57,7 @@ TEST(AreaMatrix, SeatedCornersOfTheMatrix) {
   const double full = a.side_clearance_m * a.throat_circumference_m;
   EXPECT_NEAR(a.area_below_m2[last][mid], full, 1e-3 * full);  // pushed up: open below
   EXPECT_NEAR(a.area_above_m2[last][mid], 0.0, 1e-5 * full);
-  EXPECT_NEAR(a.area_above_m2[0][mid], full, 1e-3 * full);    // pushed down: open above
+  EXPECT_NEAR(a.area_above_m2[0][mid], full, 1e-3 * full);  // pushed down: open above
 }
 
 }  // namespace

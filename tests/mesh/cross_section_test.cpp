@@ -30,7 +30,11 @@ struct Part {
 PolygonMoments combine(const std::vector<std::pair<Part, double>>& parts) {
   PolygonMoments m;
   double A = 0, Sr = 0, Sz = 0;
-  for (const auto& [p, sign] : parts) { A += sign * p.A; Sr += sign * p.A * p.rc; Sz += sign * p.A * p.zc; }
+  for (const auto& [p, sign] : parts) {
+    A += sign * p.A;
+    Sr += sign * p.A * p.rc;
+    Sz += sign * p.A * p.zc;
+  }
   m.area_m2 = A;
   m.centroid = Point2(Sr / A, Sz / A);
   for (const auto& [p, sign] : parts) {
@@ -48,8 +52,8 @@ Part rect(double r0, double z0, double w, double t) {
 // (along +z or -z by sz): centroid at a third, I about centroid w d^3/36, d w^3/36,
 // product -(sr sz) w^2 d^2 / 72.
 Part right_triangle(double r0, double z0, double w, double d, double sr, double sz) {
-  return {0.5 * w * d, r0 + sr * w / 3, z0 + sz * d / 3, w * d * d * d / 36, d * w * w * w / 36,
-          -sr * sz * w * w * d * d / 72};
+  return {0.5 * w * d,        r0 + sr * w / 3,    z0 + sz * d / 3,
+          w * d * d * d / 36, d * w * w * w / 36, -sr * sz * w * w * d * d / 72};
 }
 
 void expect_moments(const PolygonMoments& got, const PolygonMoments& want) {
@@ -92,7 +96,8 @@ TEST(CrossSection, InnerStepsMatchCompositeAreas) {
     SectionShape s = rectangle();
     s.inner = {InnerFeatureKind::Step, side, w, d};
     const bool top = side == Side::Top;
-    const PolygonMoments ref = combine({{rect(0, 0, b, h), 1}, {rect(0, top ? h - d : 0, w, d), -1}});
+    const PolygonMoments ref =
+        combine({{rect(0, 0, b, h), 1}, {rect(0, top ? h - d : 0, w, d), -1}});
     expect_moments(polygon_moments(make_cross_section(s).polygon), ref);
   }
 }
@@ -105,7 +110,8 @@ TEST(CrossSection, TaperFaceTouchesWithItsLowerEdge) {
   const double recess = h * std::tan(s.face.taper_angle_rad);
   EXPECT_EQ(c.liner_contact, Point2(b, 0));
   EXPECT_NEAR(c.outer_top.x(), b - recess, 1e-15);
-  const PolygonMoments ref = combine({{rect(0, 0, b, h), 1}, {right_triangle(b, h, recess, h, -1, -1), -1}});
+  const PolygonMoments ref =
+      combine({{rect(0, 0, b, h), 1}, {right_triangle(b, h, recess, h, -1, -1), -1}});
   expect_moments(polygon_moments(c.polygon), ref);
 }
 
@@ -167,7 +173,8 @@ TEST(CrossSection, CustomPolygonEqualsTheParametricShape) {
   s.polygon.inner_bottom = 0;
   s.polygon.liner_contact = Point2(b, h / 2);
   const CrossSection c = make_cross_section(s);
-  expect_moments(polygon_moments(c.polygon), polygon_moments(make_cross_section(rectangle()).polygon));
+  expect_moments(polygon_moments(c.polygon),
+                 polygon_moments(make_cross_section(rectangle()).polygon));
   EXPECT_EQ(c.outer_top, Point2(b, h));
 }
 

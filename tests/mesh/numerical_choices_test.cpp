@@ -29,8 +29,10 @@ TEST(NumericalChoices, TieMethodAndStiffnessDoNotChangeTheAreas) {
   c.model.tie_stiffness_factor = 1e5;
   const RingPosition stiff5 = solve(c);
   const double scale = exact.area_above_m2 + exact.area_below_m2;
-  const double e3 = std::abs(stiff3.area_below_m2 - exact.area_below_m2) + std::abs(stiff3.area_above_m2 - exact.area_above_m2);
-  const double e5 = std::abs(stiff5.area_below_m2 - exact.area_below_m2) + std::abs(stiff5.area_above_m2 - exact.area_above_m2);
+  const double e3 = std::abs(stiff3.area_below_m2 - exact.area_below_m2) +
+                    std::abs(stiff3.area_above_m2 - exact.area_above_m2);
+  const double e5 = std::abs(stiff5.area_below_m2 - exact.area_below_m2) +
+                    std::abs(stiff5.area_above_m2 - exact.area_above_m2);
   // The ties are 1e3 times stiffer than the ring: their compliance changes the corner
   // penetrations by far less than the gaps, so the areas agree to near round-off.
   EXPECT_LT(e3, 1e-6 * scale);
@@ -75,8 +77,8 @@ TEST(NumericalChoices, AreasConvergeWithTheNumberOfSections) {
     a.push_back(solve(c).area_below_m2);
   }
   const double e1 = std::abs(a[1] - a[2]), e2 = std::abs(a[2] - a[3]);
-  std::printf("sections 46..361: areas %.6e %.6e %.6e %.6e; observed order %.2f\n", a[0], a[1], a[2], a[3],
-              std::log2(e1 / e2));
+  std::printf("sections 46..361: areas %.6e %.6e %.6e %.6e; observed order %.2f\n", a[0], a[1],
+              a[2], a[3], std::log2(e1 / e2));
   EXPECT_GT(std::log2(e1 / e2), 1.5);
   EXPECT_LT(e2 / a[3], 1e-4);
 }

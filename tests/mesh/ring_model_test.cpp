@@ -44,8 +44,10 @@ TEST(RingModel, ClosedRingUniformTwistIsTheExactPolygonAnswer) {
     const double R = model.centroid_radius_m(), E = c.material.youngs_modulus_Pa;
     const int N = 2 * (c.model.sections - 1);
     const double m = M / (2 * kPi * R);
-    const double exact = m * R * R / (E * model.properties().moments.I_rr_m4) * (kPi / N) / std::sin(kPi / N);
-    for (const SectionPosition& s : p.sections) EXPECT_NEAR(s.twist_rad, exact, 1e-8 * exact) << "bevel " << bevel;
+    const double exact =
+        m * R * R / (E * model.properties().moments.I_rr_m4) * (kPi / N) / std::sin(kPi / N);
+    for (const SectionPosition& s : p.sections)
+      EXPECT_NEAR(s.twist_rad, exact, 1e-8 * exact) << "bevel " << bevel;
   }
 }
 
@@ -57,10 +59,12 @@ TEST(RingModel, SeatedLimitsOfBothAreas) {
     const double F = 1000.0;
     const RingPosition up = model.solve(F, 0.0);
     EXPECT_NEAR(up.area_above_m2, 0.0, 1e-5 * full_area(model, true)) << c.name;
-    EXPECT_NEAR(up.area_below_m2, full_area(model, false), 1e-4 * full_area(model, false)) << c.name;
+    EXPECT_NEAR(up.area_below_m2, full_area(model, false), 1e-4 * full_area(model, false))
+        << c.name;
     const RingPosition down = model.solve(-F, 0.0);
     EXPECT_NEAR(down.area_below_m2, 0.0, 1e-5 * full_area(model, false)) << c.name;
-    EXPECT_NEAR(down.area_above_m2, full_area(model, true), 1e-4 * full_area(model, true)) << c.name;
+    EXPECT_NEAR(down.area_above_m2, full_area(model, true), 1e-4 * full_area(model, true))
+        << c.name;
     EXPECT_LT(down.max_penetration_m, 1e-4 * model.side_clearance());  // a 1000 N (10 bar) load
   }
 }
@@ -86,7 +90,8 @@ TEST(RingModel, LargeTwistingMomentGivesEdgeContactOnBothFlanks) {
   for (double sign : {1.0, -1.0}) {
     const RingPosition p = model.solve(2.0, sign * 0.5);
     const SectionPosition& s = p.sections.front();
-    const double wedge = model.side_clearance() / (model.section().outer_top.x() - model.section().inner_top.x());
+    const double wedge =
+        model.side_clearance() / (model.section().outer_top.x() - model.section().inner_top.x());
     EXPECT_NEAR(s.twist_rad, sign * wedge, 0.02 * wedge);
     if (sign > 0) {
       EXPECT_LT(s.gap_outer_top_m, 1e-8);
@@ -105,7 +110,10 @@ TEST(RingModel, LargeTwistingMomentGivesEdgeContactOnBothFlanks) {
 TEST(RingModel, SecondRingTwistsNonUniformlyTopRingStaysFlat) {
   auto spread = [](const RingPosition& p) {
     double lo = 1e9, hi = -1e9;
-    for (const SectionPosition& s : p.sections) { lo = std::min(lo, s.twist_rad); hi = std::max(hi, s.twist_rad); }
+    for (const SectionPosition& s : p.sections) {
+      lo = std::min(lo, s.twist_rad);
+      hi = std::max(hi, s.twist_rad);
+    }
     return std::pair{lo, hi};
   };
   RingModel top(test::top_ring()), second(test::second_ring());
@@ -142,7 +150,8 @@ TEST(RingModel, RingTensionIsCarriedByTheLinerInBothTensionModels) {
   }
   const RingPosition pa = a.solve(20.0, 0.1), pb = b.solve(20.0, 0.1);
   EXPECT_NEAR(pa.area_below_m2, pb.area_below_m2, 1e-6 * pb.area_below_m2);
-  EXPECT_NEAR(pa.sections[40].twist_rad, pb.sections[40].twist_rad, 1e-6 * std::abs(pb.sections[40].twist_rad));
+  EXPECT_NEAR(pa.sections[40].twist_rad, pb.sections[40].twist_rad,
+              1e-6 * std::abs(pb.sections[40].twist_rad));
 }
 
 }  // namespace

@@ -17,7 +17,8 @@ struct StaticTwist {
   double fe = 0.0, formula = 0.0;
 };
 
-StaticTwist static_twist(InnerFeatureKind kind, Side side, double width, double depth, bool bending = true) {
+StaticTwist static_twist(InnerFeatureKind kind, Side side, double width, double depth,
+                         bool bending = true) {
   RingCase c = test::top_ring();
   c.section.inner = {kind, side, width, depth};
   c.section.face.barrel_drop_m = 2e-6;
@@ -27,7 +28,8 @@ StaticTwist static_twist(InnerFeatureKind kind, Side side, double width, double 
   RingModel m(c);
   EXPECT_TRUE(m.inserted().floating);
   StaticTwist t;
-  for (std::size_t i = 0; i < m.theta().size(); ++i) t.fe += m.weights()[i] * m.inserted().sections[i].twist_rad;
+  for (std::size_t i = 0; i < m.theta().size(); ++i)
+    t.fe += m.weights()[i] * m.inserted().sections[i].twist_rad;
   t.fe /= m.theta_end_rad();
   const PolygonMoments& pm = m.properties().moments;
   const double R = m.centroid_radius_m();

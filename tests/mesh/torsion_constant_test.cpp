@@ -13,7 +13,8 @@ namespace {
 double rectangle_series(double a, double t) {
   const double w = std::max(a, t), s = std::min(a, t);
   double sum = 0;
-  for (int n = 1; n < 400; n += 2) sum += std::tanh(n * std::numbers::pi * w / (2 * s)) / std::pow(n, 5);
+  for (int n = 1; n < 400; n += 2)
+    sum += std::tanh(n * std::numbers::pi * w / (2 * s)) / std::pow(n, 5);
   return s * s * s * w / 3 * (1 - 192 / std::pow(std::numbers::pi, 5) * (s / w) * sum);
 }
 
@@ -31,7 +32,8 @@ TEST(TorsionConstant, RectanglesMatchTheSeries) {
 }
 
 TEST(TorsionConstant, ConvergesUnderRefinementForABevelledSection) {
-  const std::vector<Point2> poly = {{0.5e-3, 0}, {3.7e-3, 0}, {3.7e-3, 1.5e-3}, {0, 1.5e-3}, {0, 0.4e-3}};
+  const std::vector<Point2> poly = {
+      {0.5e-3, 0}, {3.7e-3, 0}, {3.7e-3, 1.5e-3}, {0, 1.5e-3}, {0, 0.4e-3}};
   const double coarse = torsion_constant(poly, 2000).J_m4;
   const double fine = torsion_constant(poly, 20000).J_m4;
   const double finest = torsion_constant(poly, 80000).J_m4;

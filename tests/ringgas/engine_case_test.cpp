@@ -12,7 +12,8 @@ namespace ringtwist::ringgas {
 namespace {
 
 const EngineCase& shipped() {
-  static const EngineCase e = app::read_engine_case(std::string(test::kCasesDir) + "/engine_5p4_v8_2000rpm.toml");
+  static const EngineCase e =
+      app::read_engine_case(std::string(test::kCasesDir) + "/engine_5p4_v8_2000rpm.toml");
   return e;
 }
 
@@ -22,7 +23,9 @@ const CycleResult& shipped_result() {
 }
 
 double scaled_position(const CycleResult& r, std::size_t ring, double deg) {
-  return r.rows[static_cast<std::size_t>(std::lround(deg / 0.5)) % r.rows.size()].rings[ring].position_m;
+  return r.rows[static_cast<std::size_t>(std::lround(deg / 0.5)) % r.rows.size()]
+      .rings[ring]
+      .position_m;
 }
 
 TEST(EngineCase, ConvergesAndConservesMass) {
@@ -38,7 +41,8 @@ TEST(EngineCase, ConvergesAndConservesMass) {
 TEST(EngineCase, TopRingSitsOnTheLowerFlankFromCompressionThroughMostOfExpansion) {
   const CycleResult& r = shipped_result();
   const double d = mesh::side_clearance_m(shipped().rings[0].ring);
-  for (double deg = 200; deg <= 470; deg += 5) EXPECT_LT(scaled_position(r, 0, deg), 0.2 * d) << deg;
+  for (double deg = 200; deg <= 470; deg += 5)
+    EXPECT_LT(scaled_position(r, 0, deg), 0.2 * d) << deg;
   // ... and at the top of its groove at the start of intake and the end of exhaust.
   EXPECT_GT(scaled_position(r, 0, 10), 0.8 * d);
   EXPECT_GT(scaled_position(r, 0, 700), 0.8 * d);
@@ -49,11 +53,13 @@ TEST(EngineCase, SecondLandPressureStaysFarBelowThePeakChamberPressure) {
   double peak_chamber = 0, peak_land = 0;
   for (const CycleRow& row : r.rows) {
     peak_chamber = std::max(peak_chamber, row.chamber_pressure_Pa);
-    peak_land = std::max(peak_land, row.volume_pressure_Pa[2]);  // top land, behind top, second land
+    peak_land =
+        std::max(peak_land, row.volume_pressure_Pa[2]);  // top land, behind top, second land
   }
   ASSERT_EQ(r.volume_names[2], "land below top ring");
   EXPECT_LT(peak_land, 0.15 * peak_chamber);
-  EXPECT_GT(peak_land, 1.2 * shipped().crankcase_pressure_Pa);  // blow-by past the top ring raises it
+  EXPECT_GT(peak_land,
+            1.2 * shipped().crankcase_pressure_Pa);  // blow-by past the top ring raises it
 }
 
 TEST(EngineCase, SecondRingLiftsLateInCompression) {
@@ -61,7 +67,8 @@ TEST(EngineCase, SecondRingLiftsLateInCompression) {
   const double d = mesh::side_clearance_m(shipped().rings[1].ring);
   EXPECT_LT(scaled_position(r, 1, 200), 0.2 * d);  // on the lower flank early in compression
   double highest = 0;
-  for (double deg = 270; deg <= 360; deg += 1) highest = std::max(highest, scaled_position(r, 1, deg));
+  for (double deg = 270; deg <= 360; deg += 1)
+    highest = std::max(highest, scaled_position(r, 1, deg));
   EXPECT_GT(highest, 0.8 * d);  // lifted by the inertia force late in compression
   EXPECT_LT(scaled_position(r, 1, 420), 0.2 * d);  // pushed back down as the second land fills
 }
@@ -81,7 +88,8 @@ TEST(EngineCase, FlowsConvergeWithTheIntegrationTolerance) {
       if (p.name == path) return p.forward_kg - p.backward_kg;
     return c.blowby_kg_per_cycle;  // "blow-by"
   };
-  for (const char* path : {"blow-by", "top ring end gap", "second ring end gap", "oil ring end gap", "chamber - top land"}) {
+  for (const char* path : {"blow-by", "top ring end gap", "second ring end gap", "oil ring end gap",
+                           "chamber - top land"}) {
     const double ref = net(r[2], path);
     const double e4 = std::abs(net(r[0], path) - ref), e6 = std::abs(net(r[1], path) - ref);
     EXPECT_LT(e6, 1e-3 * std::abs(ref)) << path;

@@ -41,7 +41,8 @@ OdeOptions options(const GasNetwork& n, double rel) {
 // tau = V / (K_c A a0) ((gamma + 1)/2)^((gamma + 1)/(2 (gamma - 1))), a0 = sqrt(gamma R T0).
 double discharge_time_constant(const GasProperties& g, double V, double A, double T0) {
   const double a0 = std::sqrt(g.gamma * g.gas_constant_J_per_kgK * T0);
-  return V / (g.discharge_coefficient * A * a0) * std::pow(0.5 * (g.gamma + 1), (g.gamma + 1) / (2 * (g.gamma - 1)));
+  return V / (g.discharge_coefficient * A * a0) *
+         std::pow(0.5 * (g.gamma + 1), (g.gamma + 1) / (2 * (g.gamma - 1)));
 }
 
 struct Discharge {
@@ -83,7 +84,8 @@ TEST(GasNetwork, AdiabaticChokedDischargeMatchesTheExactSolution) {
 
 TEST(GasNetwork, IsothermalChokedDischargeIsExponential) {
   // With the volume's temperature held (Eq. 8): p/p0 = exp(-t/tau), same tau.
-  for (const Discharge& d : discharge(false, 1e-8)) EXPECT_NEAR(d.p_over_p0, std::exp(-d.t), 1e-6 * std::exp(-d.t));
+  for (const Discharge& d : discharge(false, 1e-8))
+    EXPECT_NEAR(d.p_over_p0, std::exp(-d.t), 1e-6 * std::exp(-d.t));
 }
 
 TEST(GasNetwork, DischargeConvergesWithTheTolerance) {

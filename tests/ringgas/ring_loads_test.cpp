@@ -53,7 +53,8 @@ TEST(FaceLoads, LinearFlankPressuresAndTheirMoments) {
   const FaceLoads L = face_pressure_loads(rectangle_ring(), {p, 0.0, 0.0});
   const double Ri = 41.4e-3, Ro = Ri + 3.7e-3;
   // Axial: -integral p (r - Ri)/(Ro - Ri) 2 pi r dr.
-  const double Fz = -2 * kPi * p / (Ro - Ri) * ((Ro * Ro * Ro - Ri * Ri * Ri) / 3 - Ri * (Ro * Ro - Ri * Ri) / 2);
+  const double Fz =
+      -2 * kPi * p / (Ro - Ri) * ((Ro * Ro * Ro - Ri * Ri * Ri) / 3 - Ri * (Ro * Ro - Ri * Ri) / 2);
   EXPECT_NEAR(L.axial_force_N, Fz, 1e-9 * std::abs(Fz));
   // Both the top-face load (outer edge pushed down) and the inward push on the outer face
   // above the centroid... the latter lifts the outer edge; the moment is their sum, computed
@@ -62,7 +63,8 @@ TEST(FaceLoads, LinearFlankPressuresAndTheirMoments) {
   auto top = [&](double r) { return -p * (r - Ri) / (Ro - Ri) * (r - rc) * r; };
   double Mtop = 0;  // Simpson on the (cubic) integrand: exact
   Mtop = (Ro - Ri) / 6 * (top(Ri) + 4 * top(0.5 * (Ri + Ro)) + top(Ro)) * 2 * kPi;
-  const double Mouter = p * 0.5 * 0.75e-3 * 0.75e-3 * Ro * 2 * kPi;  // f_r = -p, lever z - zc over [0.75, 1.5] mm
+  const double Mouter =
+      p * 0.5 * 0.75e-3 * 0.75e-3 * Ro * 2 * kPi;  // f_r = -p, lever z - zc over [0.75, 1.5] mm
   EXPECT_NEAR(L.twisting_moment_Nm, Mtop + Mouter, 1e-9 * std::abs(Mtop));
 }
 
@@ -137,10 +139,12 @@ TEST(RingCollapse, AreaIsEquation21CappedByEquation22) {
   c.p_below_Pa = 4e5;  // p_net = 7.02 - 7 = 0.02 bar
   c.inertia_force_N = 2000.0;
   const double q = 0.02e5 * c.ring_height_m;
-  const double eq21 = 3 * kPi * q * std::pow(c.radius_m, 5) / (c.youngs_modulus_Pa * c.I_in_plane_m4);
+  const double eq21 =
+      3 * kPi * q * std::pow(c.radius_m, 5) / (c.youngs_modulus_Pa * c.I_in_plane_m4);
   ASSERT_LT(eq21, c.radius_m * c.end_gap_m);
   EXPECT_NEAR(collapse_area_m2(c), eq21, 1e-9 * eq21);
-  EXPECT_NEAR(collapse_area_m2(collapse_case()), collapse_case().radius_m * 0.2e-3, 1e-15);  // capped
+  EXPECT_NEAR(collapse_area_m2(collapse_case()), collapse_case().radius_m * 0.2e-3,
+              1e-15);  // capped
 }
 
 TEST(AreaInterpolation, BilinearFunctionsAreReproducedAndClampingIsFlagged) {

@@ -69,11 +69,14 @@ TEST(RingMotion, ImpactVelocityAndRestitutionMatchFreeFlight) {
     }
   }
   const ImpactEvent& bounce = r.impacts.front();
-  const double ke_before = 0.5 * e.rings[0].mass_kg * bounce.velocity_before_m_s * bounce.velocity_before_m_s;
-  const double ke_after = 0.5 * e.rings[0].mass_kg * bounce.velocity_after_m_s * bounce.velocity_after_m_s;
+  const double ke_before =
+      0.5 * e.rings[0].mass_kg * bounce.velocity_before_m_s * bounce.velocity_before_m_s;
+  const double ke_after =
+      0.5 * e.rings[0].mass_kg * bounce.velocity_after_m_s * bounce.velocity_after_m_s;
   EXPECT_NEAR(ke_before - ke_after, (1 - e_r * e_r) * ke_before, 1e-12 * ke_before);
   // The bounces die out: the last impact of the series leaves the ring seated.
-  EXPECT_TRUE(std::any_of(r.impacts.begin(), r.impacts.end(), [](const ImpactEvent& i) { return i.seated; }));
+  EXPECT_TRUE(std::any_of(r.impacts.begin(), r.impacts.end(),
+                          [](const ImpactEvent& i) { return i.seated; }));
 }
 
 TEST(RingMotion, TwistModeWithTheSymmetricTopRingReproducesSeatedNoTwistAreas) {

@@ -18,7 +18,8 @@ inline ringgas::PressureTrace flat_trace(double p_Pa) {
 }
 
 /// The 5.4 L V8 crank at `rpm` with one no-twist top ring; `chamber` as given.
-inline ringgas::EngineCase one_ring_engine(const ringgas::PressureTrace& chamber, double rpm = 2000) {
+inline ringgas::EngineCase one_ring_engine(const ringgas::PressureTrace& chamber,
+                                           double rpm = 2000) {
   ringgas::EngineCase e;
   e.name = "test";
   e.crank = {0.5 * 105.8e-3, 169.1e-3};

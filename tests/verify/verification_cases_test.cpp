@@ -15,8 +15,8 @@ TEST(Verification, EveryCasePasses) {
   const std::vector<CaseResult> all = run_all_cases();
   ASSERT_GE(all.size(), 20u);
   for (const CaseResult& c : all) {
-    EXPECT_TRUE(c.pass) << c.name << " / " << c.quantity << ": FE " << c.fe << " theory " << c.theory
-                        << " rel.error " << c.rel_error << " > " << c.tolerance;
+    EXPECT_TRUE(c.pass) << c.name << " / " << c.quantity << ": FE " << c.fe << " theory "
+                        << c.theory << " rel.error " << c.rel_error << " > " << c.tolerance;
     EXPECT_TRUE(std::isfinite(c.fe));
   }
 }
@@ -25,9 +25,11 @@ TEST(Verification, EveryCasePasses) {
 TEST(Verification, ClosedRingTwistFollowsThePolygonFactorAtEveryN) {
   const VerificationRing v;
   for (int N : {8, 36, 124}) {
-    const double exact = v.radius_m * v.radius_m / (v.material.youngs_modulus_Pa * v.symmetric.I_rr_m4) *
+    const double exact = v.radius_m * v.radius_m /
+                         (v.material.youngs_modulus_Pa * v.symmetric.I_rr_m4) *
                          (std::numbers::pi / N) / std::sin(std::numbers::pi / N);
-    EXPECT_NEAR(closed_ring_twist_rad(v, v.asymmetric(), N, 1.0), exact, 1e-10 * exact) << "N = " << N;
+    EXPECT_NEAR(closed_ring_twist_rad(v, v.asymmetric(), N, 1.0), exact, 1e-10 * exact)
+        << "N = " << N;
   }
 }
 

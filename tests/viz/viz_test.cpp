@@ -1,12 +1,11 @@
 // Headless pictures (viz/): rendering with DISPLAY unset, pictures checked against the camera
 // model and the data, VTK files read back with VTK's own readers.
 #include <gtest/gtest.h>
-
 #include <vtkCamera.h>
-#include <vtkPointData.h>
-#include <vtkRenderer.h>
 #include <vtkCellData.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkRenderer.h>
 #include <vtkStructuredGrid.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLStructuredGridReader.h>
@@ -45,7 +44,9 @@ bool near_colour(const unsigned char* p, const Colour& c, int tol = 8) {
     if (std::abs(p[k] - static_cast<int>(std::lround(c[k] * 255))) > tol) return false;
   return true;
 }
-bool is_white(const unsigned char* p) { return p[0] > 245 && p[1] > 245 && p[2] > 245; }
+bool is_white(const unsigned char* p) {
+  return p[0] > 245 && p[1] > 245 && p[2] > 245;
+}
 
 TEST(Offscreen, RendersAKnownSquareWhereTheCameraPutsIt) {
   ASSERT_EQ(std::getenv("DISPLAY"), nullptr);
@@ -115,19 +116,23 @@ TEST(GrooveSnapshot, FlankLinesSitAtThePredictedRowsAndTheSeatedRingTouchesThem)
   // Seated up: no gap between the ring's top and the upper flank; an open gap below.
   EXPECT_LE(std::abs(up.ring_top_row_px - up.upper_flank_row_px), 2);
   int white_below = 0;
-  for (int y = up.ring_bottom_row_px + 3; y < up.lower_flank_row_px - 2; ++y) white_below += is_white(img.pixel(up.column_px, y));
+  for (int y = up.ring_bottom_row_px + 3; y < up.lower_flank_row_px - 2; ++y)
+    white_below += is_white(img.pixel(up.column_px, y));
   EXPECT_GT(white_below, 5);
   for (int y = up.upper_flank_row_px + 3; y < up.ring_bottom_row_px - 3; ++y)
     EXPECT_TRUE(near_colour(img.pixel(up.column_px, y), kSteel)) << "row " << y;
   // Seated down: the mirror.
   EXPECT_LE(std::abs(down.ring_bottom_row_px - down.lower_flank_row_px), 2);
   int white_above = 0;
-  for (int y = down.upper_flank_row_px + 3; y < down.ring_top_row_px - 2; ++y) white_above += is_white(img.pixel(down.column_px, y));
+  for (int y = down.upper_flank_row_px + 3; y < down.ring_top_row_px - 2; ++y)
+    white_above += is_white(img.pixel(down.column_px, y));
   EXPECT_GT(white_above, 5);
   // The drawn gap is the magnified side clearance.
-  const double px_per_m = (up.lower_flank_row_px - up.upper_flank_row_px) /
-                          (s.model.ring_case().groove.height_m + (lay.magnification - 1) * s.model.side_clearance());
-  EXPECT_NEAR(up.lower_flank_row_px - up.ring_bottom_row_px, px_per_m * lay.magnification * s.model.side_clearance(), 3.0);
+  const double px_per_m =
+      (up.lower_flank_row_px - up.upper_flank_row_px) /
+      (s.model.ring_case().groove.height_m + (lay.magnification - 1) * s.model.side_clearance());
+  EXPECT_NEAR(up.lower_flank_row_px - up.ring_bottom_row_px,
+              px_per_m * lay.magnification * s.model.side_clearance(), 3.0);
 }
 
 TEST(RingView3D, ColourBarSpansTheTwistRange) {
@@ -136,7 +141,10 @@ TEST(RingView3D, ColourBarSpansTheTwistRange) {
   RingViewInfo info;
   const Image img = render_ring_3d(r, RingViewOptions{}, &info);
   double lo = 1e9, hi = -1e9;
-  for (const mesh::SectionPosition& s : r.position.sections) { lo = std::min(lo, s.twist_rad); hi = std::max(hi, s.twist_rad); }
+  for (const mesh::SectionPosition& s : r.position.sections) {
+    lo = std::min(lo, s.twist_rad);
+    hi = std::max(hi, s.twist_rad);
+  }
   EXPECT_NEAR(info.twist_min_rad, lo, 1e-12);
   EXPECT_NEAR(info.twist_max_rad, hi, 1e-12);
   EXPECT_GT(img.distinct_colours(), 100u);
@@ -151,7 +159,10 @@ TEST(AreaSurface, ColourBarRangeEqualsTheDataRange) {
     const auto& A = f == Flank::Above ? a.area_above_m2 : a.area_below_m2;
     double lo = 1e9, hi = -1e9;
     for (const auto& row : A)
-      for (double v : row) { lo = std::min(lo, v * 1e6); hi = std::max(hi, v * 1e6); }
+      for (double v : row) {
+        lo = std::min(lo, v * 1e6);
+        hi = std::max(hi, v * 1e6);
+      }
     EXPECT_NEAR(info.colour_min_mm2, lo, 1e-9);
     EXPECT_NEAR(info.colour_max_mm2, hi, 1e-9);
     EXPECT_GT(img.distinct_colours(), 100u);
@@ -164,7 +175,8 @@ TEST(CyclePlots, ChartsAreDrawn) {
   CyclePlotOptions o;
   o.width = 800;
   o.height = 600;
-  for (const Image& img : {render_pressure_plot(r, o), render_position_plot(r, {"top"}, o), render_flow_plot(r, o)}) {
+  for (const Image& img :
+       {render_pressure_plot(r, o), render_position_plot(r, {"top"}, o), render_flow_plot(r, o)}) {
     EXPECT_EQ(img.width, 800);
     EXPECT_EQ(img.height, 600);
     EXPECT_GT(img.distinct_colours(), 10u);
@@ -183,16 +195,19 @@ TEST(VtkExport, RingAndAreaFilesReadBack) {
   rr->SetFileName((dir / "ring.vtu").c_str());
   rr->Update();
   vtkUnstructuredGrid* g = rr->GetOutput();
-  const int nodes = m.fe_model().node_count(), outline = static_cast<int>(m.section().polygon.size());
+  const int nodes = m.fe_model().node_count(),
+            outline = static_cast<int>(m.section().polygon.size());
   EXPECT_EQ(g->GetNumberOfPoints(), nodes + 31 * outline);
-  EXPECT_EQ(g->GetNumberOfCells(), static_cast<vtkIdType>(m.fe_model().beams().size() + m.fe_model().rigid_links().size() + 31));
+  EXPECT_EQ(g->GetNumberOfCells(), static_cast<vtkIdType>(m.fe_model().beams().size() +
+                                                          m.fe_model().rigid_links().size() + 31));
   ASSERT_NE(g->GetPointData()->GetArray("displacement_m"), nullptr);
   EXPECT_EQ(g->GetPointData()->GetArray("displacement_m")->GetNumberOfComponents(), 3);
   ASSERT_NE(g->GetPointData()->GetArray("twist_rad"), nullptr);
   ASSERT_NE(g->GetPointData()->GetArray("contact"), nullptr);
   ASSERT_NE(g->GetCellData()->GetArray("kind"), nullptr);
   // The centroid of section 0 carries its twist.
-  EXPECT_NEAR(g->GetPointData()->GetArray("twist_rad")->GetTuple1(m.section_nodes(0)[0]), p.sections[0].twist_rad, 1e-15);
+  EXPECT_NEAR(g->GetPointData()->GetArray("twist_rad")->GetTuple1(m.section_nodes(0)[0]),
+              p.sections[0].twist_rad, 1e-15);
 
   const mesh::AreaMatrices a = [] {
     mesh::RingCase rc = test::top_ring();
@@ -209,7 +224,8 @@ TEST(VtkExport, RingAndAreaFilesReadBack) {
   EXPECT_EQ(dims[0], 3);
   EXPECT_EQ(dims[1], 2);
   ASSERT_NE(sr->GetOutput()->GetPointData()->GetArray("area_above_m2"), nullptr);
-  EXPECT_NEAR(sr->GetOutput()->GetPointData()->GetArray("area_below_m2")->GetTuple1(2), a.area_below_m2[2][0], 1e-20);
+  EXPECT_NEAR(sr->GetOutput()->GetPointData()->GetArray("area_below_m2")->GetTuple1(2),
+              a.area_below_m2[2][0], 1e-20);
 
   write_pvd({{58.0, "a.vtu"}, {97.0, "b.vtu"}}, (dir / "ring.pvd").string());
   std::ifstream in(dir / "ring.pvd");
