@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "test_paths.hpp"
 
 namespace ringtwist::test {
@@ -33,6 +35,19 @@ inline CommandResult run_ringtwist(const std::string& args) {
   CommandResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(log)};
   std::filesystem::remove(log);
   return r;
+}
+
+/// Replaces the first occurrence of `from` in `text` (a test failure if there is none).
+inline void replace_once(std::string& text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "not in the case file: " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+}
+
+/// Writes `text` to `path` and returns the path.
+inline std::filesystem::path write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path;
 }
 
 /// An empty directory under the system's temporary directory, unique to this process.

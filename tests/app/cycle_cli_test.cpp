@@ -35,14 +35,8 @@ fs::path engine_case(const fs::path& dir, const std::string& from = "",
   std::string text = read(fs::path(kCasesDir) / "engine_5p4_v8_2000rpm.toml");
   replace_all(text, "case = \"", "case = \"" + std::string(kCasesDir) + "/");
   replace_all(text, "mode = \"twist\"", "mode = \"no_twist\"");
-  if (!from.empty()) {
-    const std::size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
-  }
-  const fs::path p = dir / "engine.toml";
-  std::ofstream(p) << text;
-  return p;
+  if (!from.empty()) ringtwist::test::replace_once(text, from, to);
+  return ringtwist::test::write_text(dir / "engine.toml", text);
 }
 
 TEST(CycleCli, WritesCycleCsvSummaryAndPositions) {

@@ -36,13 +36,9 @@ fs::path edited_case(const fs::path& dir, const std::string& from, const std::st
   } else if (from.empty()) {
     text += "\n" + to + "\n";
   } else {
-    const std::size_t at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
+    ringtwist::test::replace_once(text, from, to);
   }
-  const fs::path p = dir / "case.toml";
-  std::ofstream(p) << text;
-  return p;
+  return ringtwist::test::write_text(dir / "case.toml", text);
 }
 
 TEST(RingCli, AreasWritesJsonAndCsvForTheShippedCase) {
