@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -63,6 +64,32 @@ TEST(CycleCli, WritesCycleCsvSummaryAndPositions) {
   EXPECT_EQ(p["rings"][0]["positions"].size(), 4u);
   EXPECT_EQ(p["rings"][1]["positions"][2]["crank_angle_deg"].get<double>(), 346.0);
   EXPECT_EQ(p["rings"][0]["positions"][0]["sections"].size(), 181u);
+  fs::remove_all(dir);
+}
+
+// A measured-style trace from CSV (in bar), a compression/expansion bump around firing TDC.
+TEST(CycleCli, RunsFromACsvTrace) {
+  const fs::path dir = fresh_dir("csv");
+  {
+    std::ofstream csv(dir / "trace.csv");
+    csv << "# synthetic trace\ncrank_angle_deg,pressure_bar\n";
+    for (int a = 0; a < 720; a += 2) {
+      const double x = (a - 365.0) / 40.0;
+      csv << a << "," << 1.0 + 30.0 * std::exp(-x * x) << "\n";
+    }
+  }
+  const fs::path c = engine_case(dir, "source = \"generated\"", "source = \"trace\"\ntrace_file = \"trace.csv\"");
+  std::string text = read(c);
+  const std::size_t g = text.find("[chamber.generated]");
+  text.erase(g, text.find("[crankcase]") - g);  // the generated trace's parameters do not apply
+  ringtwist::test::write_text(c, text);
+  const CommandResult r = run("cycle " + c.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(read(dir / "out" / "summary.json"));
+  // The largest sample (at 364 and 366 deg) is the trace's peak, in Pa.
+  const double peak_bar = 1.0 + 30.0 * std::exp(-(1.0 / 40) * (1.0 / 40));
+  EXPECT_NEAR(s["peak_chamber_pressure_Pa"].get<double>(), peak_bar * 1e5, 1e-6 * peak_bar * 1e5);
+  EXPECT_GT(s["blowby_kg_per_cycle"].get<double>(), 0.0);
   fs::remove_all(dir);
 }
 
