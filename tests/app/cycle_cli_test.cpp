@@ -72,6 +72,7 @@ TEST(CycleCli, RunsFromACsvTrace) {
   const fs::path dir = fresh_dir("csv");
   {
     std::ofstream csv(dir / "trace.csv");
+    csv.precision(12);
     csv << "# synthetic trace\ncrank_angle_deg,pressure_bar\n";
     for (int a = 0; a < 720; a += 2) {
       const double x = (a - 365.0) / 40.0;
