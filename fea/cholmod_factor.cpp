@@ -138,12 +138,4 @@ bool CholmodFactor::update(const Sparse& C, bool add) {
   return true;
 }
 
-std::vector<int> CholmodFactor::permutation() const {
-  std::vector<int> p(n_ > 0 ? n_ : 0);
-  if (!has_factor()) return p;
-  const int* perm = static_cast<const int*>(impl_->L->Perm);
-  for (int k = 0; k < n_; ++k) p[k] = perm ? perm[k] : k;
-  return p;
-}
-
 }  // namespace ringtwist::fea

@@ -46,9 +46,6 @@ class CholmodFactor {
   [[nodiscard]] int size() const { return n_; }
   /// True if the analysed factor is supernodal (rank updates would convert it).
   [[nodiscard]] bool is_supernodal() const;
-  [[nodiscard]] bool analyzed() const { return n_ >= 0 && has_factor(); }
-  /// Fill-reducing permutation: row k of the factor is original row perm[k].
-  [[nodiscard]] std::vector<int> permutation() const;
 
  private:
   [[nodiscard]] bool has_factor() const;

@@ -78,20 +78,21 @@ RigidBodyCheck::RigidBodyCheck(const Model& model) {
             .transpose();
     c.fixed_gram += row * row.transpose();
   }
+  std::vector<Eigen::Matrix<double, 6, 1>> spring_rows;  // each spring's row on the rigid modes
   for (const Spring& s : model.springs()) {
     const Component& c = components_[comp_of[s.node]];
     spring_component_.push_back(comp_of[s.node]);
-    spring_rows_.push_back((spring_kinematic_row(s).transpose() *
-                            rigid_modes_at(model.node(s.node) - c.centroid, c.length_scale_m))
-                               .transpose());
+    spring_rows.push_back((spring_kinematic_row(s).transpose() *
+                           rigid_modes_at(model.node(s.node) - c.centroid, c.length_scale_m))
+                              .transpose());
     spring_is_linear_.push_back(s.kind == SpringKind::Linear ? 1 : 0);
   }
   // Per part: the threshold (relative to the Gram with every spring acting) and the rigid
   // motions left free by the constraints that always act.
   std::vector<Eigen::Matrix<double, 6, 6>> all(components_.size());
   for (std::size_t ci = 0; ci < components_.size(); ++ci) all[ci] = components_[ci].fixed_gram;
-  for (std::size_t s = 0; s < spring_rows_.size(); ++s) {
-    const Eigen::Matrix<double, 6, 6> w = spring_rows_[s] * spring_rows_[s].transpose();
+  for (std::size_t s = 0; s < spring_rows.size(); ++s) {
+    const Eigen::Matrix<double, 6, 6> w = spring_rows[s] * spring_rows[s].transpose();
     all[spring_component_[s]] += w;
     if (spring_is_linear_[s]) components_[spring_component_[s]].fixed_gram += w;
   }
@@ -113,9 +114,9 @@ RigidBodyCheck::RigidBodyCheck(const Model& model) {
       c.free_basis.col(static_cast<int>(k)) = eig.eigenvectors().col(cols[k]);
     if (!cols.empty()) always_restrained_ = false;
   }
-  for (std::size_t s = 0; s < spring_rows_.size(); ++s)
+  for (std::size_t s = 0; s < spring_rows.size(); ++s)
     spring_free_rows_.push_back(components_[spring_component_[s]].free_basis.transpose() *
-                                spring_rows_[s]);
+                                spring_rows[s]);
 }
 
 std::vector<FreeMotion> RigidBodyCheck::free_motions(const std::vector<char>& spring_acts) const {

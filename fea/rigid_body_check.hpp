@@ -54,7 +54,6 @@ class RigidBodyCheck {
   };
   std::vector<Component> components_;
   std::vector<int> spring_component_;
-  std::vector<Eigen::Matrix<double, 6, 1>> spring_rows_;  ///< spring row on rigid modes
   std::vector<Eigen::VectorXd> spring_free_rows_;  ///< the row projected on its part's free_basis
   std::vector<char> spring_is_linear_;
   bool always_restrained_ = false;

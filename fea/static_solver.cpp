@@ -220,7 +220,7 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load,
     const Eigen::VectorXd p = penetrations(Eigen::VectorXd());
     for (int s : compression_only_) active[s] = p[s] > tol ? 1 : 0;
     report.converged = true;
-    return finish(Eigen::VectorXd(), full_load, active, std::move(report));
+    return finish(Eigen::VectorXd(), load_rhs(full_load), active, std::move(report));
   }
   std::set<std::vector<char>> visited;
   bool one_at_a_time = false;
@@ -300,10 +300,10 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load,
                        count_text(active, compression_only_) +
                        "; raise max_iterations or check the load and gaps");
 
-  return finish(u_red, full_load, active, std::move(report));
+  return finish(u_red, load_part, active, std::move(report));
 }
 
-Solution StaticSolver::finish(const Eigen::VectorXd& u_red, const Eigen::VectorXd& full_load,
+Solution StaticSolver::finish(const Eigen::VectorXd& u_red, const Eigen::VectorXd& load_part,
                               const std::vector<char>& active, ContactReport report) {
   const std::size_t ns = springs_.size();
   const Eigen::VectorXd p = penetrations(u_red);
@@ -326,7 +326,7 @@ Solution StaticSolver::finish(const Eigen::VectorXd& u_red, const Eigen::VectorX
     }
   }
   // Residual check: catches ill-conditioning that passed the factorisation.
-  const Eigen::VectorXd f = rhs(load_rhs(full_load), active);
+  const Eigen::VectorXd f = rhs(load_part, active);
   const Eigen::VectorXd r = K_pattern_.selfadjointView<Eigen::Upper>() * u_red - f;
   const double fn = f.norm();
   if (fn > 0.0 && r.norm() > kResidualTolerance * fn)

@@ -107,7 +107,7 @@ class StaticSolver {
                                     const std::vector<char>& active) const;
   [[nodiscard]] Eigen::VectorXd penetrations(const Eigen::VectorXd& u_reduced) const;
   /// Spring forces, contact report and residual check for a converged reduced solution.
-  Solution finish(const Eigen::VectorXd& u_reduced, const Eigen::VectorXd& full_load,
+  Solution finish(const Eigen::VectorXd& u_reduced, const Eigen::VectorXd& load_part,
                   const std::vector<char>& active, ContactReport report);
 
   Model model_;

@@ -281,6 +281,8 @@ class PackModel : public OdeSystem {
   }
 
   std::vector<ImpactEvent>& impacts() { return impacts_; }
+  /// Pressure of every network node at the last evaluate() [Pa].
+  const std::vector<double>& node_pressures() const { return p_; }
   std::vector<Seat> seats() const { return seat_; }
 
  private:
@@ -372,12 +374,9 @@ CycleResult run_cycles(const EngineCase& e) {
     auto record = [&](double t, const std::vector<double>& state) {
       CycleRow row;
       row.crank_angle_deg = model.omega() * t * 180.0 / kPi;
-      std::vector<double> bp(static_cast<std::size_t>(net.node_count()), 0.0), p, T;
       model.evaluate(t, state.data(), nullptr, &row.path_mass_flow_kg_s, &row.rings);
-      bp[model.chamber_node()] = e.chamber.pressure_Pa(row.crank_angle_deg);
-      bp[model.crankcase_node()] = e.crankcase_pressure_Pa;
-      net.node_states(state.data(), bp, p, T);
-      row.chamber_pressure_Pa = bp[model.chamber_node()];
+      const std::vector<double>& p = model.node_pressures();
+      row.chamber_pressure_Pa = p[model.chamber_node()];
       for (int node = 0; node < net.node_count(); ++node)
         if (!net.is_boundary(node)) row.volume_pressure_Pa.push_back(p[node]);
       for (std::size_t k = 0; k < row.rings.size(); ++k) clamped[k] += row.rings[k].clamped ? 1 : 0;

@@ -3,8 +3,6 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -17,16 +15,13 @@ struct OdeIntegrator::Impl {
   SUNContext ctx = nullptr;
   void* cvode = nullptr;
   N_Vector y = nullptr, abstol = nullptr;
-  SUNMatrix A = nullptr;
   SUNLinearSolver LS = nullptr;
   OdeStats extra;
   int n = 0;
-  std::vector<char> skip_column;
   void* embedded = nullptr;  ///< EmbeddedSolver (owned by LS)
   ~Impl() {
     if (cvode) CVodeFree(&cvode);
     if (LS) SUNLinSolFree(LS);
-    if (A) SUNMatDestroy(A);
     if (y) N_VDestroy(y);
     if (abstol) N_VDestroy(abstol);
     if (ctx) SUNContext_Free(&ctx);
@@ -182,13 +177,13 @@ OdeIntegrator::OdeIntegrator(OdeSystem& system, const OdeOptions& o, double t0,
   check(CVodeInit(m.cvode, rhs_callback, t0, m.y), "CVodeInit");
   check(CVodeSetUserData(m.cvode, &m), "CVodeSetUserData");
   check(CVodeSVtolerances(m.cvode, o.relative_tolerance, m.abstol), "CVodeSVtolerances");
-  m.skip_column.assign(static_cast<std::size_t>(m.n), 0);
+  std::vector<char> quadrature(static_cast<std::size_t>(m.n), 0);
   for (int q : system.quadrature_components())
-    if (q >= 0 && q < m.n) m.skip_column[q] = 1;
+    if (q >= 0 && q < m.n) quadrature[q] = 1;
   {
     auto* e = new EmbeddedSolver;
     e->owner = &m;
-    for (int i = 0; i < m.n; ++i) (m.skip_column[i] ? e->quadrature : e->dynamic).push_back(i);
+    for (int i = 0; i < m.n; ++i) (quadrature[i] ? e->quadrature : e->dynamic).push_back(i);
     m.LS = SUNLinSolNewEmpty(m.ctx);
     m.LS->content = e;
     m.LS->ops->gettype = embedded_type;
