@@ -152,11 +152,8 @@ mesh::RingCase read_ring_case_tables(TableReader& root, const toml::table& doc,
   if (auto v = model.optional_number("soft_support_force_N")) o.soft_support_force_N = *v;
   model.reject_unknown();
 
-  mesh::RingCase defaults = c;
-  try {
-    mesh::set_default_grid(defaults);
-  } catch (...) {
-  }
+  mesh::RingCase defaults = c;  // bad geometry gives non-finite defaults, reported by validate()
+  mesh::set_default_grid(defaults);
   TableReader areas = root.table("areas", false);
   c.axial_force_grid_N = read_grid(areas, "axial_force_N", defaults.axial_force_grid_N);
   c.twisting_moment_grid_Nm =
