@@ -13,10 +13,8 @@ namespace {
 // Solves rows first_row, first_row + stride, ... (interleaved between the threads, so that the
 // work balances and the result does not depend on timing) with one model, each load case
 // warm-started from the previous one; successive rows run in alternate directions (serpentine).
-void sweep_rows(const RingCase& c, const RingSectionProperties& props, int first_row, int stride,
-                AreaMatrices& out, std::atomic<int>& done, const ProgressFn& progress,
-                long& iterations) {
-  RingModel model(c, props);
+void sweep_rows(const RingCase& c, RingModel& model, int first_row, int stride, AreaMatrices& out,
+                std::atomic<int>& done, const ProgressFn& progress, long& iterations) {
   const int nf = static_cast<int>(c.axial_force_grid_N.size());
   const int nm = static_cast<int>(c.twisting_moment_grid_Nm.size());
   const int total = nf * nm;
@@ -50,10 +48,11 @@ AreaMatrices compute_area_matrices(const RingCase& c, int threads, const Progres
   out.area_above_m2.assign(nf, std::vector<double>(nm, 0.0));
   out.area_below_m2.assign(nf, std::vector<double>(nm, 0.0));
   out.floating.assign(nf, std::vector<char>(nm, 0));
-  RingSectionProperties props;
+  // The first model (built here: input errors surface single-threaded) gives the geometry facts
+  // and its section properties to the other threads' models; it then sweeps rows itself.
+  RingModel first(c);
   {
-    const RingModel probe(c);  // geometry facts (and early, single-threaded input errors)
-    props = probe.properties();
+    const RingModel& probe = first;
     out.side_clearance_m = probe.side_clearance();
     const double r_inner_top = probe.inner_radius_m() + probe.section().inner_top.x();
     out.throat_circumference_m = 2.0 * probe.theta_end_rad() * r_inner_top;
@@ -65,6 +64,7 @@ AreaMatrices compute_area_matrices(const RingCase& c, int threads, const Progres
   }
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, nf);
+  const RingSectionProperties props = first.properties();
   std::atomic<int> done{0};
   std::vector<long> iterations(threads, 0);
   std::vector<std::exception_ptr> errors(threads);
@@ -72,7 +72,8 @@ AreaMatrices compute_area_matrices(const RingCase& c, int threads, const Progres
   for (int t = 0; t < threads; ++t) {
     pool.emplace_back([&, t] {
       try {
-        sweep_rows(c, props, t, threads, out, done, progress, iterations[t]);
+        RingModel own = t == 0 ? RingModel(std::move(first)) : RingModel(c, props);
+        sweep_rows(c, own, t, threads, out, done, progress, iterations[t]);
       } catch (...) {
         errors[t] = std::current_exception();
       }
