@@ -25,11 +25,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # VTK's GLEW (viz/offscreen_gl.hpp).
 set(CMAKE_ENABLE_EXPORTS ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# The static libraries also go into the Python extension (a shared object): position-independent
-# code. -fno-semantic-interposition (below) keeps GCC inlining as it does for the executables.
-if(RINGTWIST_BUILD_PYTHON)
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-endif()
+# The static libraries also go into shared objects (the loadable renderer, viz/render_plugin.hpp,
+# and the Python extension): position-independent code. -fno-semantic-interposition (below)
+# keeps GCC inlining as it does for the executables.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 # --- dependencies, found once -------------------------------------------------

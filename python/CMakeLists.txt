@@ -14,7 +14,7 @@ set(package_dir ${CMAKE_BINARY_DIR}/python/ringtwist)
 # NO_EXTRAS: no LTO (the libraries are not LTO objects; it only slows the link).
 pybind11_add_module(_ringtwist MODULE NO_EXTRAS ringtwist_module.cpp)
 target_link_libraries(_ringtwist PRIVATE ringtwist::io ringtwist::studies ringtwist::verify
-                      ringtwist::viz ringtwist::options)
+                      ringtwist::viz_vtk ringtwist::options)
 set_target_properties(_ringtwist PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 
 # The pure-Python part of the package, copied next to the extension at build time.

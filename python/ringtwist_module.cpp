@@ -40,7 +40,7 @@
 #include "studies/optimisation.hpp"
 #include "verify/run_all.hpp"
 #include "viz/groove_snapshot.hpp"
-#include "viz/offscreen_renderer.hpp"
+#include "viz/image.hpp"
 #include "viz/ring_view_3d.hpp"
 
 namespace py = pybind11;

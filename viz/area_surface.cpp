@@ -1,5 +1,7 @@
 #include "viz/area_surface.hpp"
 
+#include "viz/offscreen_renderer.hpp"
+
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCubeAxesActor.h>

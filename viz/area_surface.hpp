@@ -5,7 +5,7 @@
 #include <string>
 
 #include "mesh/area_matrix.hpp"
-#include "viz/offscreen_renderer.hpp"
+#include "viz/image.hpp"
 
 namespace ringtwist::viz {
 

@@ -1,5 +1,7 @@
 #include "viz/convergence_plot.hpp"
 
+#include "viz/offscreen_renderer.hpp"
+
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>

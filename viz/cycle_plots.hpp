@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "ringgas/cycle_solver.hpp"
-#include "viz/offscreen_renderer.hpp"
+#include "viz/image.hpp"
 
 namespace ringtwist::viz {
 

@@ -1,5 +1,7 @@
 #include "viz/groove_snapshot.hpp"
 
+#include "viz/offscreen_renderer.hpp"
+
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 

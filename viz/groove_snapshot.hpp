@@ -12,7 +12,7 @@
 #include "mesh/cross_section.hpp"
 #include "mesh/ring_case.hpp"
 #include "mesh/ring_model.hpp"
-#include "viz/offscreen_renderer.hpp"
+#include "viz/image.hpp"
 
 namespace ringtwist::viz {
 

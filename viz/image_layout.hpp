@@ -3,7 +3,7 @@
 // optimised ring pack, Fig. 97-116, compared on one page).
 #include <vector>
 
-#include "viz/offscreen_renderer.hpp"
+#include "viz/image.hpp"
 
 namespace ringtwist::viz {
 

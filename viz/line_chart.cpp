@@ -1,5 +1,7 @@
 #include "viz/line_chart.hpp"
 
+#include "viz/offscreen_renderer.hpp"
+
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>

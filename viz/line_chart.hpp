@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "viz/offscreen_renderer.hpp"
+#include "viz/image.hpp"
 
 namespace ringtwist::viz {
 

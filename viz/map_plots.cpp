@@ -1,5 +1,7 @@
 #include "viz/map_plots.hpp"
 
+#include "viz/offscreen_renderer.hpp"
+
 #include <vtkAxis.h>
 #include <vtkChartHistogram2D.h>
 #include <vtkColorLegend.h>

@@ -6,24 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "viz/image.hpp"
 #include "viz/offscreen_gl.hpp"
 
 class vtkGenericOpenGLRenderWindow;
 class vtkRenderer;
 
 namespace ringtwist::viz {
-
-/// An RGB image, row 0 at the TOP (as in the PNG file).
-struct Image {
-  int width = 0, height = 0;
-  std::vector<unsigned char> rgb;  ///< 3 bytes per pixel, row-major from the top
-
-  [[nodiscard]] const unsigned char* pixel(int x, int y) const {
-    return &rgb[3 * (static_cast<std::size_t>(y) * width + x)];
-  }
-  /// Number of distinct colours (a blank image has one).
-  [[nodiscard]] std::size_t distinct_colours() const;
-};
 
 class OffscreenRenderer {
  public:
@@ -45,13 +34,5 @@ class OffscreenRenderer {
   OffscreenContext context_;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
 };
-
-/// The image as the bytes of a PNG file. Throws std::runtime_error.
-std::string encode_png(const Image& image);
-/// Writes an image as PNG, atomically (temporary file, then rename). Throws std::runtime_error.
-void write_png(const Image& image, const std::string& path);
-
-/// Reads a PNG back (for tests and checks).
-Image read_png(const std::string& path);
 
 }  // namespace ringtwist::viz

@@ -1,5 +1,7 @@
 #include "viz/ring_view_3d.hpp"
 
+#include "viz/offscreen_renderer.hpp"
+
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>

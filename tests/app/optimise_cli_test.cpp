@@ -11,7 +11,7 @@
 #include <string>
 
 #include "cli_helpers.hpp"
-#include "viz/offscreen_renderer.hpp"
+#include "viz/image.hpp"
 
 namespace {
 
