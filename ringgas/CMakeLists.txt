@@ -2,7 +2,8 @@ find_package(SUNDIALS REQUIRED)
 
 add_library(ringtwist_ringgas
   piston_kinematics.cpp orifice_flow.cpp pressure_trace.cpp area_interpolation.cpp
-  ring_face_loads.cpp ring_dynamics.cpp ode_integrator.cpp gas_network.cpp engine_case.cpp
+  ring_face_loads.cpp ring_dynamics.cpp ode_integrator.cpp fast_serial_vector.cpp gas_network.cpp
+  engine_case.cpp
   pack_model.cpp cycle_solver.cpp chamber_model.cpp
   lubrication/face_profile.cpp lubrication/oil_viscosity.cpp lubrication/liner_temperature.cpp
   lubrication/asperity_contact.cpp lubrication/reynolds_film.cpp lubrication/ring_film.cpp

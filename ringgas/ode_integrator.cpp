@@ -10,6 +10,8 @@
 #include <string>
 #include <utility>
 
+#include "ringgas/fast_serial_vector.hpp"
+
 namespace ringtwist::ringgas {
 
 struct OdeIntegrator::Impl {
@@ -188,6 +190,8 @@ OdeIntegrator::OdeIntegrator(OdeSystem& system, const OdeOptions& o, double t0,
   check(SUNContext_Create(nullptr, &m.ctx), "SUNContext_Create");
   m.y = N_VNew_Serial(m.n, m.ctx);
   m.abstol = N_VNew_Serial(m.n, m.ctx);
+  install_fast_serial_ops(m.y);  // CVODE's vectors are clones of these
+  install_fast_serial_ops(m.abstol);
   for (int i = 0; i < m.n; ++i) {
     NV_Ith_S(m.y, i) = y0[i];
     NV_Ith_S(m.abstol, i) = o.absolute_tolerance[i];
