@@ -3,12 +3,19 @@ include(GoogleTest)
 
 # ringtwist_test(<name> <source> LIBS <libs...>): one GoogleTest executable per source file,
 # each test registered with CTest.
+# ONE_PROCESS: the file's tests run as one ctest test in one process (gtest still reports and
+# fails each), for files whose tests share an expensive fixture kept for the process (the
+# shipped engine case's area matrices and cycle): computed once instead of once per test.
 function(ringtwist_test name source)
-  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "ONE_PROCESS" "" "LIBS" ${ARGN})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main ringtwist::options)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR} ${RINGTWIST_TEST_INCLUDE})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(T_ONE_PROCESS)
+    add_test(NAME ${name} COMMAND ${name})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # Paths of the shipped cases and the built executable, for tests (never the working directory).

@@ -1,5 +1,5 @@
 ringtwist_test(studies_area_library_test area_library_test.cpp LIBS ringtwist::studies)
-ringtwist_test(studies_engine_map_test engine_map_test.cpp LIBS ringtwist::io)
+ringtwist_test(studies_engine_map_test engine_map_test.cpp ONE_PROCESS LIBS ringtwist::io)
 ringtwist_test(studies_deactivation_test deactivation_test.cpp LIBS ringtwist::io)
 # The same map under mpirun (2 ranks) and on threads: byte-identical outputs.
 # (Not in the sanitizer build: OpenMPI's own allocations would be reported as leaks.)
