@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Configures and builds ringtwist into a build directory.
 #   scripts/build.sh [BUILD_DIR] [extra CMake arguments...]
+# RINGTWIST_TARGET=NAME builds only that target (and what it needs), e.g. ringtwist.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${1:-$root/build}"
@@ -12,4 +13,6 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 else
   cmake -S "$root" -B "$build" "$@" >/dev/null
 fi
-cmake --build "$build" -j "$(nproc)"
+target=()
+if [ -n "${RINGTWIST_TARGET:-}" ]; then target=(--target "$RINGTWIST_TARGET"); fi
+cmake --build "$build" -j "$(nproc)" "${target[@]}"

@@ -5,8 +5,15 @@
 #   scripts/main.sh [OUT_DIR]
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-bash "$root/scripts/setup.sh"
-bash "$root/scripts/build.sh" "$root/build"
+# Only the packages and the one executable the job needs (with its renderer module): the tests,
+# benchmarks and Python module are scripts/test.sh's. A build directory configured by
+# scripts/test.sh keeps its options.
+bash "$root/scripts/setup.sh" --main
+options=()
+if [ ! -f "$root/build/CMakeCache.txt" ]; then
+  options=(-DRINGTWIST_BUILD_TESTS=OFF -DRINGTWIST_BUILD_BENCH=OFF -DRINGTWIST_BUILD_PYTHON=OFF)
+fi
+RINGTWIST_TARGET=ringtwist bash "$root/scripts/build.sh" "$root/build" "${options[@]}"
 out="${1:-$root/out}"
 mkdir -p "$out"
 rt="$root/build/bin/ringtwist"

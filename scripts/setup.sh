@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package ringtwist needs (run as root on a fresh machine; a no-op
-# when everything is already installed). Called by scripts/main.sh and scripts/test.sh.
+# Installs the Debian 12 packages ringtwist needs (run as root on a fresh machine; a no-op
+# when everything is already installed).
+#   scripts/setup.sh          everything: the main job, the tests, benchmarks, Python, fuzzing
+#                             (scripts/test.sh)
+#   scripts/setup.sh --main   only what the ringtwist executable needs (scripts/main.sh)
 set -euo pipefail
 
-PACKAGES=(
+MAIN_PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev          # dense and sparse matrices
   libsuitesparse-dev     # CHOLMOD sparse Cholesky with rank update/downdate
@@ -15,10 +18,18 @@ PACKAGES=(
   libsundials-dev        # CVODE stiff integrator (ringgas/)
   libopenmpi-dev openmpi-bin  # MPI ranks for studies (maps) under mpirun
   libnlopt-cxx-dev       # NLopt (SLSQP, COBYLA, BOBYQA) for ring-pack optimisation (studies/)
+)
+TEST_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   python3-dev pybind11-dev python3-numpy python3-pytest  # the Python module (python/) and its tests
   clang-14 libclang-rt-14-dev  # libFuzzer targets of the case readers (fuzz/, scripts/test.sh --fuzz)
 )
+
+case "${1:-}" in
+  --main) PACKAGES=("${MAIN_PACKAGES[@]}") ;;
+  "") PACKAGES=("${MAIN_PACKAGES[@]}" "${TEST_PACKAGES[@]}") ;;
+  *) echo "usage: scripts/setup.sh [--main]" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${PACKAGES[@]}"; do

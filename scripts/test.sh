@@ -9,9 +9,11 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bash "$root/scripts/setup.sh"
 build="$root/build"
-args=()
+# The tests, benchmarks and Python module on (a build directory first configured by
+# scripts/main.sh has them off).
+args=(-DRINGTWIST_BUILD_TESTS=ON -DRINGTWIST_BUILD_BENCH=ON -DRINGTWIST_BUILD_PYTHON=ON)
 case "${1:-}" in
-  --werror) args=(-DRINGTWIST_WERROR=ON) ;;
+  --werror) args+=(-DRINGTWIST_WERROR=ON) ;;
   --sanitize)
     build="$root/build-asan"
     args=(-DRINGTWIST_SANITIZE=ON -DRINGTWIST_WERROR=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
