@@ -44,6 +44,22 @@ BENCHMARK(BM_ConvergedOperatingPoint)
     ->ArgName("twist")
     ->Unit(benchmark::kMillisecond);
 
+// The same point from a stored periodic state (the converged start of an earlier run of the
+// same case, as a map's neighbouring point or a rerun provides): one cycle whose end matches its
+// start within the tolerance.
+void BM_WarmStartedOperatingPoint(benchmark::State& st) {
+  const ringgas::EngineCase& e = shipped();
+  const ringgas::CycleStart start = ringgas::run_cycles(e).periodic_start;
+  int cycles = 0;
+  for (auto _ : st) {
+    const ringgas::CycleResult r = ringgas::run_cycles(e, &start);
+    cycles = r.cycles;
+    benchmark::DoNotOptimize(r.blowby_kg_per_cycle);
+  }
+  st.counters["cycles"] = cycles;
+}
+BENCHMARK(BM_WarmStartedOperatingPoint)->Unit(benchmark::kMillisecond);
+
 // The same point with the ring-face oil film on all three rings (lubrication=1; the issue's
 // budget: at most 2x the cycle with Eq. 12-13 friction, lubrication=0, from the same case).
 void BM_LubricatedOperatingPoint(benchmark::State& st) {
