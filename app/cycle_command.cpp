@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "common/file_output.hpp"
 #include "io/cycle_output.hpp"
+#include "io/cycle_start_json.hpp"
 #include "io/engine_case_file.hpp"
 #include "io/point_json.hpp"
 #include "io/ring_position_io.hpp"
@@ -46,6 +48,12 @@ void add_cycle_command(CLI::App& app, CycleOptionsCli& o, int& exit_code) {
       "groove_<deg>deg.png)");
   cmd->add_flag("--vtk", o.vtk,
                 "With --positions: the FE rings as ring<k>_<deg>deg.vtu and ring<k>.pvd series");
+  cmd->add_option("--warm-start", o.warm_start_file,
+                  "Start from the periodic state in this file (written by --save-start for the "
+                  "same pack): one cycle suffices at the same operating point")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--save-start", o.save_start_file,
+                  "Write the converged cycle's start state to this file (JSON)");
   add_size_option(cmd, o.size);
   cmd->callback([&o, &exit_code] { exit_code = run_cycle(o); });
 }
@@ -56,8 +64,17 @@ int run_cycle(const CycleOptionsCli& o) {
       throw std::runtime_error("--positions: crank angles must be finite numbers");
   studies::AreaLibrary library(o.threads);
   const ringgas::EngineCase e = io::load_engine_case(o.case_file, library);
+  std::optional<ringgas::CycleStart> warm;
+  if (!o.warm_start_file.empty()) warm = io::read_cycle_start_json(o.warm_start_file, e);
   const auto t0 = std::chrono::steady_clock::now();
-  const ringgas::CycleResult r = ringgas::run_cycles(e);
+  ringgas::CycleResult r;
+  try {
+    r = ringgas::run_cycles(e, warm ? &*warm : nullptr);
+  } catch (const std::invalid_argument& ex) {
+    if (!warm) throw;
+    throw std::runtime_error(o.warm_start_file + ": " + ex.what() +
+                             " (the start was saved for another pack)");
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (o.vtk && o.positions_deg.empty())
@@ -130,6 +147,8 @@ int run_cycle(const CycleOptionsCli& o) {
       out.add(dir / "film.png", viz::encode_png(viz::render_film_plot(r, names, po)));
   }
   out.add(dir / "cycle.csv", io::cycle_csv(e, r));
+  if (!o.save_start_file.empty())
+    out.add(o.save_start_file, io::cycle_start_json(e, r.periodic_start).dump(1) + "\n");
   out.add(dir / "summary.json", io::cycle_summary_json(e, r, seconds).dump(1) + "\n");
   out.commit();
   std::printf("%s at %.0f rpm, %.3g inHg: %d cycles (%s), %.2f s\n", e.name.c_str(), e.speed_rpm,

@@ -19,6 +19,8 @@ struct CycleOptionsCli {
   bool png =
       false;  ///< pressures.png, positions.png, flows.png (+ groove_<deg>deg.png with --positions)
   bool vtk = false;  ///< with --positions: ring<k>_<deg>deg.vtu and a ring<k>.pvd series
+  std::string warm_start_file;  ///< start from this periodic state (io/cycle_start_json.hpp)
+  std::string save_start_file;  ///< write the last cycle's start state here
   PictureSize size;
 };
 

@@ -10,7 +10,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "cli_helpers.hpp"
 
@@ -201,5 +203,71 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"efficiency_curve_length", "efficiency = [0.78, 0.86, 0.86, 0.80]",
                  "efficiency = [0.78, 0.86]", "chamber.model.volumetric_efficiency.efficiency"}),
     [](const ::testing::TestParamInfo<BadInput>& i) { return std::string(i.param.what); });
+
+}  // namespace
+
+namespace {
+
+// --save-start then --warm-start: the rerun converges in one cycle, and that cycle is the saved
+// run's last cycle repeated exactly (same start state, same seats, the integrator restarted
+// from it: cycle.csv byte for byte); a start saved for another pack, or a damaged file, is a
+// clear error and writes nothing.
+TEST(CycleCli, WarmStartFromASavedPeriodicStateConvergesInOneCycle) {
+  const fs::path dir = fresh_dir("warm");
+  const fs::path engine = engine_case(dir);
+  const fs::path start = dir / "start.json";
+  const CommandResult cold = run("cycle " + engine.string() + " --out " + (dir / "cold").string() +
+                                 " --save-start " + start.string());
+  ASSERT_EQ(cold.status, 0) << cold.output;
+  ASSERT_TRUE(fs::exists(start));
+  const nlohmann::json sj = nlohmann::json::parse(read(start));
+  EXPECT_EQ(sj["format"], "ringtwist periodic start");
+  EXPECT_EQ(sj["seats"].size(), sj["rings"].size());
+  const CommandResult warm = run("cycle " + engine.string() + " --out " + (dir / "warm").string() +
+                                 " --warm-start " + start.string());
+  ASSERT_EQ(warm.status, 0) << warm.output;
+  const nlohmann::json c = nlohmann::json::parse(read(dir / "cold" / "summary.json"));
+  const nlohmann::json w = nlohmann::json::parse(read(dir / "warm" / "summary.json"));
+  EXPECT_GE(c["cycles"].get<int>(), 2);
+  EXPECT_EQ(w["cycles"].get<int>(), 1);
+  EXPECT_TRUE(w["converged"].get<bool>());
+  EXPECT_EQ(w["blowby_kg_per_cycle"].get<double>(), c["blowby_kg_per_cycle"].get<double>());
+  EXPECT_EQ(read(dir / "warm" / "cycle.csv"), read(dir / "cold" / "cycle.csv"));
+}
+
+TEST(CycleCli, AWarmStartOfAnotherPackOrADamagedFileIsAClearError) {
+  const fs::path dir = fresh_dir("warm_bad");
+  const fs::path engine = engine_case(dir);
+  const fs::path start = dir / "start.json";
+  ASSERT_EQ(run("cycle " + engine.string() + " --out " + (dir / "a").string() + " --save-start " +
+                start.string())
+                .status,
+            0);
+  const nlohmann::json good = nlohmann::json::parse(read(start));
+  struct Bad {
+    std::string name, expect;
+    std::function<void(nlohmann::json&)> edit;
+  };
+  const std::vector<Bad> bad = {
+      {"short_state", "components for a pack of",
+       [](nlohmann::json& j) { j["state"].erase(j["state"].size() - 1); }},
+      {"seat", "\"seats\"[1]: sideways", [](nlohmann::json& j) { j["seats"][1] = "sideways"; }},
+      {"ring", "\"rings\"[0]", [](nlohmann::json& j) { j["rings"][0] = "another ring"; }},
+      {"nan", "\"state\"[2]", [](nlohmann::json& j) { j["state"][2] = "nan"; }},
+      {"format", "not a periodic-start file", [](nlohmann::json& j) { j["format"] = "x"; }},
+  };
+  for (const Bad& b : bad) {
+    nlohmann::json j = good;
+    b.edit(j);
+    const fs::path file = ringtwist::test::write_text(dir / (b.name + ".json"), j.dump());
+    const fs::path out = dir / ("out_" + b.name);
+    const CommandResult r =
+        run("cycle " + engine.string() + " --out " + out.string() + " --warm-start " + file.string());
+    EXPECT_NE(r.status, 0) << b.name;
+    EXPECT_NE(r.output.find(file.string()), std::string::npos) << b.name << ": " << r.output;
+    EXPECT_NE(r.output.find(b.expect), std::string::npos) << b.name << ": " << r.output;
+    EXPECT_FALSE(fs::exists(out)) << b.name;
+  }
+}
 
 }  // namespace
