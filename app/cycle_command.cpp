@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "app/cycle_report.hpp"
 #include "common/file_output.hpp"
 #include "io/cycle_output.hpp"
 #include "io/engine_case_file.hpp"
@@ -41,9 +42,12 @@ void add_cycle_command(CLI::App& app, CycleOptionsCli& o, int& exit_code) {
                   "Threads for area matrices computed on the fly (0: all cores)");
   cmd->add_flag(
       "--png", o.png,
-      "Also draw pressures.png, positions.png, flows.png, friction.png (with lubrication: "
-      "film.png; with --positions, the rings in their grooves at each angle: "
+      "Also draw pressures.png, positions.png, flows.png, flows_cumulative.png, friction.png "
+      "(with lubrication: film.png; with --positions, the rings in their grooves at each angle: "
       "groove_<deg>deg.png)");
+  cmd->add_flag("--report", o.report,
+                "Also write DIR/report.html: the case, key numbers (blow-by, back flow, peaks, "
+                "convergence), warnings and every picture in one self-contained page");
   cmd->add_flag("--vtk", o.vtk,
                 "With --positions: the FE rings as ring<k>_<deg>deg.vtu and ring<k>.pvd series");
   add_size_option(cmd, o.size);
@@ -66,6 +70,8 @@ int run_cycle(const CycleOptionsCli& o) {
   // FE post-pass: every ring at every requested crank angle; pictures and VTK files are made
   // in memory or in temporary files first, so that a failure leaves no partial result.
   OutputSet out;
+  const bool draw = o.png || o.report;
+  std::vector<std::pair<std::string, ReportPicture>> pictures;  // file name, caption and bytes
   if (!o.positions_deg.empty()) {
     nlohmann::json pj;
     pj["crank_angle_deg"] = o.positions_deg;
@@ -94,15 +100,16 @@ int run_cycle(const CycleOptionsCli& o) {
           series[k].push_back({a, file});
         }
       }
-      if (o.png) {
+      if (draw) {
         viz::SnapshotOptions so;
         so.width = o.size.width;
         so.height = o.size.height;
         char title[64];
         std::snprintf(title, sizeof title, "crank angle %.1f deg", a);
         so.title = title;
-        out.add(dir / (std::string("groove_") + tag + ".png"),
-                viz::encode_png(viz::render_groove_snapshot(snaps, so)));
+        pictures.push_back({std::string("groove_") + tag + ".png",
+                            {"the rings in their grooves at " + std::string(title),
+                             viz::encode_png(viz::render_groove_snapshot(snaps, so))}});
       }
     }
     for (std::size_t k = 0; k < e.rings.size(); ++k)
@@ -112,7 +119,7 @@ int run_cycle(const CycleOptionsCli& o) {
       for (std::size_t k = 0; k < e.rings.size(); ++k)
         out.add(dir / ("ring" + std::to_string(k) + ".pvd"), viz::pvd_text(series[k]));
   }
-  if (o.png) {
+  if (draw) {
     viz::CyclePlotOptions po;
     po.width = o.size.width;
     po.height = o.size.height;
@@ -122,12 +129,26 @@ int run_cycle(const CycleOptionsCli& o) {
     po.title = e.name + point;
     std::vector<std::string> names;
     for (const ringgas::RingInPack& ring : e.rings) names.push_back(ring.name);
-    out.add(dir / "pressures.png", viz::encode_png(viz::render_pressure_plot(r, po)));
-    out.add(dir / "positions.png", viz::encode_png(viz::render_position_plot(r, names, po)));
-    out.add(dir / "flows.png", viz::encode_png(viz::render_flow_plot(r, po)));
-    out.add(dir / "friction.png", viz::encode_png(viz::render_friction_plot(r, names, po)));
+    auto add = [&](const char* file, const char* caption, const viz::Image& img) {
+      pictures.push_back({file, {caption, viz::encode_png(img)}});
+    };
+    add("pressures.png", "pressures of the chamber and every volume", viz::render_pressure_plot(r, po));
+    add("positions.png", "ring positions", viz::render_position_plot(r, names, po));
+    add("flows.png", "mass flow rates of every path", viz::render_flow_plot(r, po));
+    add("flows_cumulative.png", "mass through every path since the cycle's start",
+        viz::render_cumulative_flow_plot(r, e.speed_rpm, po));
+    add("friction.png", "liner friction on the rings", viz::render_friction_plot(r, names, po));
     if (e.lubrication.enabled)
-      out.add(dir / "film.png", viz::encode_png(viz::render_film_plot(r, names, po)));
+      add("film.png", "minimum oil film of each ring", viz::render_film_plot(r, names, po));
+  }
+  if (o.png)
+    for (const auto& [file, picture] : pictures) out.add(dir / file, picture.png);
+  if (o.report) {
+    std::vector<ReportPicture> in_report;
+    for (bool grooves : {false, true})  // the charts first, then the rings in their grooves
+      for (const auto& [file, picture] : pictures)
+        if ((file.rfind("groove_", 0) == 0) == grooves) in_report.push_back(picture);
+    out.add(dir / "report.html", cycle_report_html(e, o.case_file, r, seconds, in_report));
   }
   out.add(dir / "cycle.csv", io::cycle_csv(e, r));
   out.add(dir / "summary.json", io::cycle_summary_json(e, r, seconds).dump(1) + "\n");

@@ -17,8 +17,9 @@ struct CycleOptionsCli {
   std::vector<double> positions_deg;
   int threads = 0;
   bool png =
-      false;  ///< pressures.png, positions.png, flows.png (+ groove_<deg>deg.png with --positions)
+      false;  ///< the cycle charts (+ groove_<deg>deg.png with --positions)
   bool vtk = false;  ///< with --positions: ring<k>_<deg>deg.vtu and a ring<k>.pvd series
+  bool report = false;  ///< DIR/report.html with every picture (app/run_report.hpp)
   PictureSize size;
 };
 

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/map_report.hpp"
 #include "app/progress_bar.hpp"
 #include "common/file_output.hpp"
 #include "io/csv_text.hpp"
@@ -94,6 +95,9 @@ void add_map_command(CLI::App& app, MapOptionsCli& o, int& exit_code) {
   cmd->add_flag("--png", o.png,
                 "Also draw the maps: blowby.png, backflow.png, blowby_per_air.png, "
                 "backflow_per_air.png, top_ring_collapse.png");
+  cmd->add_flag("--report", o.report,
+                "Also write DIR/report.html: the case, the grid, extremes, convergence, failed "
+                "points and the maps in one self-contained page");
   cmd->add_flag("--no-warm-start", o.no_warm_start,
                 "Start every point from the cold state (default: from its lower-vacuum neighbour)");
   add_size_option(cmd, o.size);
@@ -121,14 +125,17 @@ int run_map_command(const MapOptionsCli& o) {
 
   const std::filesystem::path dir(o.out_dir);
   OutputSet out;
-  if (o.png) {
+  std::vector<ReportPicture> pictures;
+  if (o.png || o.report) {
     viz::MapPlotOptions po{o.size.width, o.size.height};
     auto picture = [&](const char* file, const char* title, const char* unit,
                        double (*value)(const studies::PointResult&)) {
-      out.add(dir / file, viz::encode_png(viz::render_map(
-                              {grid.speeds_rpm, grid.vacuums_inHg, studies::map_values(m, value),
-                               e.name + ": " + title, unit},
-                              po)));
+      std::string png = viz::encode_png(viz::render_map(
+          {grid.speeds_rpm, grid.vacuums_inHg, studies::map_values(m, value),
+           e.name + ": " + title, unit},
+          po));
+      if (o.png) out.add(dir / file, png);
+      pictures.push_back({std::string(title) + " [" + unit + "]", std::move(png)});
     };
     picture("blowby.png", "blow-by", "L/min",
             [](const studies::PointResult& p) { return p.blowby_L_per_min; });
@@ -157,6 +164,8 @@ int run_map_command(const MapOptionsCli& o) {
       "the top ring toward the chamber (Ejakov 1998, Fig. 21), per engine cycle; L/min in normal "
       "litres (0 degC, 1 atm)";
   j["wall_time_s"] = seconds;
+  if (o.report)
+    out.add(dir / "report.html", map_report_html(e, o.case_file, grid, m, seconds, pictures));
   out.add(dir / "map.csv", map_csv(m));
   out.add(dir / "map.json", j.dump(1) + "\n");
   out.commit();

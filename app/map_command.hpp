@@ -22,6 +22,7 @@ struct MapOptionsCli {
   std::string vacuums = "0:22:2";
   int threads = 0;
   bool png = false;
+  bool report = false;  ///< DIR/report.html with the maps (app/run_report.hpp)
   bool no_warm_start = false;
   PictureSize size;
 };

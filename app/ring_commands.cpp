@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "app/areas_report.hpp"
 #include "app/progress_bar.hpp"
 #include "common/file_output.hpp"
 #include "io/area_matrix_io.hpp"
@@ -38,6 +39,9 @@ void add_ring_commands(CLI::App& app, AreasOptions& a, PositionOptions& p, int& 
                   "Also draw the matrices as surfaces: DIR/areas_above.png, DIR/areas_below.png");
   areas->add_flag("--vtk", a.vtk,
                   "Also write the matrices as a VTK structured grid: DIR/areas.vts");
+  areas->add_flag("--report", a.report,
+                  "Also write DIR/report.html: the case, key numbers, warnings and the surfaces "
+                  "in one self-contained page");
   add_size_option(areas, a.size);
   areas->callback([&a, &exit_code] { exit_code = run_areas(a); });
 
@@ -74,16 +78,20 @@ int run_areas(const AreasOptions& o) {
   OutputSet out;
   out.add(dir / "areas.json", io::area_matrices_json(a, c));
   out.add(dir / "areas.csv", io::area_matrices_csv(a));
-  if (o.png) {
+  if (o.png || o.report) {
     viz::AreaSurfaceOptions so;
     so.width = o.size.width;
     so.height = o.size.height;
     so.title = c.name + ": gas-flow area above the ring";
-    out.add(dir / "areas_above.png",
-            viz::encode_png(viz::render_area_surface(a, viz::Flank::Above, so)));
+    const std::string above = viz::encode_png(viz::render_area_surface(a, viz::Flank::Above, so));
     so.title = c.name + ": gas-flow area below the ring";
-    out.add(dir / "areas_below.png",
-            viz::encode_png(viz::render_area_surface(a, viz::Flank::Below, so)));
+    const std::string below = viz::encode_png(viz::render_area_surface(a, viz::Flank::Below, so));
+    if (o.png) {
+      out.add(dir / "areas_above.png", above);
+      out.add(dir / "areas_below.png", below);
+    }
+    if (o.report)
+      out.add(dir / "report.html", areas_report_html(c, o.case_file, a, seconds, above, below));
   }
   if (o.vtk) out.add(dir / "areas.vts", viz::area_matrices_vts_text(a));
   out.commit();

@@ -14,6 +14,7 @@ struct AreasOptions {
   int threads = 0;
   bool png = false;  ///< DIR/areas_above.png, DIR/areas_below.png
   bool vtk = false;  ///< DIR/areas.vts
+  bool report = false;  ///< DIR/report.html (app/run_report.hpp)
   PictureSize size;
 };
 

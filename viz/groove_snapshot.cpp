@@ -12,13 +12,26 @@
 #include <stdexcept>
 
 #include "mesh/polygon.hpp"
+#include "viz/labels.hpp"
+#include "viz/plot_2d.hpp"
 #include "viz/scene_helpers.hpp"
+#include "viz/value_text.hpp"
 
 namespace ringtwist::viz {
 
 namespace {
 using mesh::Point2;
 constexpr double kMm = 1e3;  // drawings are in millimetres
+constexpr double kTouch_m = 1e-8;  // a corner this close to its flank is in contact
+constexpr Rgb kFlankContact{213, 94, 0}, kLinerContact{0, 114, 178};  // viz/palette.hpp
+
+// A round displacement [um] whose magnified length is between lo and hi pixels (0: none).
+double scale_bar_um(double px_per_um, double lo, double hi) {
+  for (double e = 1e-3; e <= 1e4; e *= 10)
+    for (double m : {1.0, 2.0, 5.0})
+      if (m * e * px_per_um >= lo) return m * e * px_per_um <= hi ? m * e : 0.0;
+  return 0.0;
+}
 
 std::string fmt(const char* f, double v) {
   char b[96];
@@ -37,7 +50,8 @@ const mesh::SectionPosition& nearest(const mesh::RingPosition& p, double theta) 
 
 struct PanelGeometry {
   std::vector<Point2> ring;  ///< drawn ring polygon [mm]
-  std::vector<Point2> contacts;
+  std::vector<Point2> contacts;        ///< corners on a flank
+  std::vector<Point2> liner_contacts;  ///< the face's contact point, pressed on the liner
   double y_lower = 0, y_upper = 0;  ///< drawn flank heights at the bore radius [mm]
   double slope_lower = 0, slope_upper = 0;
 };
@@ -61,7 +75,8 @@ PanelGeometry panel_geometry(const SnapshotRing& r, const mesh::SectionPosition&
     return Point2((r.inner_radius_m + p.x() + m * ur) * kMm, (p.y() + m * uz) * kMm);
   };
   for (const Point2& p : r.section.polygon) g.ring.push_back(draw(p));
-  const double touch = 1e-8;  // [m] a corner this close to its flank is in contact
+  const double touch = kTouch_m;
+  if (s.liner_force_N > 0.0) g.liner_contacts.push_back(draw(r.section.liner_contact));
   if (s.gap_outer_top_m < touch) g.contacts.push_back(draw(r.section.outer_top));
   if (s.gap_inner_top_m < touch) g.contacts.push_back(draw(r.section.inner_top));
   if (s.gap_outer_bottom_m < touch) g.contacts.push_back(draw(r.section.outer_bottom));
@@ -104,11 +119,28 @@ Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const Snaps
                  std::round(0.2 * r.section.height_m / (r.groove.height_m - r.section.height_m)));
   }
   OffscreenRenderer win(o.width, o.height);
-  const double title_frac = 0.07;  // top strip for the title
+  const double title_frac = 0.07;  // top strip for the title and the contact legend
   vtkRenderer* title = win.add_viewport(0, 1 - title_frac, 1, 1);
-  std::string head = o.title.empty() ? "" : o.title + "   ";
-  head += "displacements x " + fmt("%.0f", m);
-  add_text(title, head, 0.5, 0.35, std::max(14, o.height / 40), kText, true, true);
+  LabelSet labels;
+  const int strip_h = static_cast<int>(std::lround(title_frac * o.height));
+  {
+    std::string head = o.title.empty() ? "" : o.title + "   ";
+    head += "displacements x " + fmt("%.0f", m);
+    const TextStyle legend{std::max(11, o.height / 60), false, Align::Start, Align::Centre};
+    const std::string flank = "corner on a flank", liner = "face on the liner";
+    const int dot = std::max(4, o.height / 150);
+    const int wf = text_extent(flank, legend)[0], wl = text_extent(liner, legend)[0];
+    const double y = 0.5 * strip_h;
+    double x = o.width - 10 - wl;
+    labels.add(title, liner, x, y, legend);
+    draw_discs_px(title, {{x - dot - 6, y}}, kLinerContact, dot);
+    x -= 2 * dot + 30 + wf;
+    labels.add(title, flank, x, y, legend);
+    draw_discs_px(title, {{x - dot - 6, y}}, kFlankContact, dot);
+    TextStyle ts{std::max(14, o.height / 40), true, Align::Start, Align::Centre};
+    ts.font_px = fitting_font(head, ts, static_cast<int>(x) - 2 * dot - 40, 10);
+    labels.add(title, head, 10, y, ts);
+  }
   SnapshotLayout lay;
   lay.magnification = m;
   const double panel_w = 1.0 / cols, panel_h = (1.0 - title_frac) / rows;
@@ -156,7 +188,11 @@ Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const Snaps
                    -0.2);
       add_filled_polygon(ren, g.ring, kSteel, 0.0);
       add_polyline(ren, g.ring, kOutline, 2, true, 0.1);
-      add_points(ren, g.contacts, kContact, std::max(6.0, o.height / 90.0), 0.3);
+      add_points(ren, g.contacts, {kFlankContact[0] / 255.0, kFlankContact[1] / 255.0,
+                                   kFlankContact[2] / 255.0}, std::max(6.0, o.height / 90.0), 0.3);
+      add_points(ren, g.liner_contacts,
+                 {kLinerContact[0] / 255.0, kLinerContact[1] / 255.0, kLinerContact[2] / 255.0},
+                 std::max(6.0, o.height / 90.0), 0.3);
       // Parallel camera: the panel shows [xmin, xmax] x [ymin, ymax] (the larger fit wins).
       const double vw = panel_w * o.width, vh = panel_h * o.height;
       const double half_h = std::max(0.5 * (ymax - ymin), 0.5 * (xmax - xmin) * vh / vw) * 1.02;
@@ -168,14 +204,38 @@ Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const Snaps
       cam->SetViewUp(0, 1, 0);
       cam->SetParallelScale(half_h);
       cam->SetClippingRange(1, 20);
-      const int font = std::max(12, o.height / (45 * rows));
-      add_text(ren, r.name + "   theta = " + fmt("%.0f deg", thetas[j] * 180 / std::numbers::pi),
-               0.03, 0.91, font);
-      add_text(ren,
-               "F = " + fmt("%.4g N", r.position.axial_force_N) +
-                   "   M = " + fmt("%.4g N m", r.position.twisting_moment_Nm) +
-                   "   twist = " + fmt("%.3g mrad", s.twist_rad * 1e3),
-               0.03, 0.03, font);
+      // Texts fitted to the panel: the ring and angle at the top, the loads and the twist
+      // (rounded to what the model resolves) at the bottom, the scale bar above them.
+      const int margin = 6;
+      const int avail = static_cast<int>(vw) - 2 * margin;
+      TextStyle top_style{std::max(12, o.height / (45 * rows)), true, Align::Start, Align::End};
+      top_style.background = true;
+      const std::string name = r.name + "   theta = " + fmt("%.0f deg", thetas[j] * 180 / std::numbers::pi);
+      top_style.font_px = fitting_font(name, top_style, avail, 8);
+      labels.add(ren, name, margin, vh - margin, top_style);
+      const double twist_resolution_rad = kTouch_m / r.section.radial_width_m;
+      const std::string values =
+          "F = " + fmt("%.4g N", r.position.axial_force_N) +
+          "   M = " + fmt("%.4g N m", r.position.twisting_moment_Nm) +
+          "   twist = " + resolved_text(s.twist_rad * 1e3, twist_resolution_rad * 1e3) + " mrad";
+      TextStyle bottom_style{top_style.font_px, false, Align::Start, Align::Start};
+      bottom_style.background = true;
+      bottom_style.font_px = fitting_font(values, bottom_style, avail, 8);
+      labels.add(ren, values, margin, margin, bottom_style);
+      const double px_per_um = m * 1e-3 * 0.5 * vh / half_h;  // a magnified micron [px]
+      const double bar_um = scale_bar_um(px_per_um, 30, 0.3 * vw);
+      if (bar_um > 0) {
+        const double by = margin + text_extent("Ag", bottom_style)[1] + 10;
+        const double len = bar_um * px_per_um;
+        const TextStyle bar_style{bottom_style.font_px, false, Align::Start, Align::Centre,
+                                  0.0, kText, true};
+        draw_segments_px(ren, {{margin + 2.0, by}, {margin + 2.0 + len, by}, {margin + 2.0, by - 4},
+                               {margin + 2.0, by + 4}, {margin + 2.0 + len, by - 4},
+                               {margin + 2.0 + len, by + 4}},
+                         {0, 0, 0}, 2.0);
+        labels.add(ren, resolved_text(bar_um, bar_um < 1 ? 1e-3 : 1.0) + " \u00b5m displacement", margin + len + 10, by,
+                   bar_style);
+      }
       // Pixel rows (from the top) where the camera puts the flanks at the panel's centre column.
       auto row = [&](double y) {
         const double top = (1.0 - y1) * o.height;
@@ -201,8 +261,10 @@ Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const Snaps
       lay.panels.push_back(p);
     }
   }
+  Image img = win.capture();
+  lay.labels = labels.boxes(o.width, o.height);
   if (layout) *layout = lay;
-  return win.capture();
+  return img;
 }
 
 }  // namespace ringtwist::viz

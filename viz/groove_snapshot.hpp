@@ -5,7 +5,10 @@
 // motion (centroid translation and twist, linearised) magnified by a factor printed on the
 // image, the groove flanks drawn where the magnified side clearance puts them, the groove root
 // and the liner. So a corner that touches a flank in the FE result touches it in the picture.
-// Corners in contact are marked. Rings of a pack are rows, angles are columns.
+// Contacts are marked by kind (a corner on a flank, the face on the liner), a scale bar gives
+// the magnified displacements in micrometres, the twist is printed no finer than the model
+// resolves it (a corner moving by the contact tolerance, 10 nm), and every label is fitted
+// inside its panel. Rings of a pack are rows, angles are columns.
 #include <string>
 #include <vector>
 
@@ -13,6 +16,7 @@
 #include "mesh/ring_case.hpp"
 #include "mesh/ring_model.hpp"
 #include "viz/image.hpp"
+#include "viz/text_boxes.hpp"
 
 namespace ringtwist::viz {
 
@@ -51,6 +55,7 @@ struct SnapshotLayout {
   };
   std::vector<Panel> panels;
   double magnification = 0.0;
+  std::vector<TextBox> labels;  ///< every text of the picture
 };
 
 Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const SnapshotOptions& o,

@@ -2,98 +2,278 @@
 
 #include "viz/offscreen_renderer.hpp"
 
-#include <vtkAxis.h>
-#include <vtkChartLegend.h>
-#include <vtkChartXY.h>
-#include <vtkContextScene.h>
-#include <vtkContextView.h>
-#include <vtkDoubleArray.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkNew.h>
-#include <vtkPlot.h>
-#include <vtkPlotPoints.h>
 #include <vtkRenderer.h>
-#include <vtkTable.h>
-#include <vtkTextProperty.h>
 
 #include <algorithm>
-#include <array>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
+
+#include "viz/axis_ticks.hpp"
+#include "viz/labels.hpp"
+#include "viz/plot_2d.hpp"
 
 namespace ringtwist::viz {
 
 namespace {
-constexpr std::array<std::array<unsigned char, 3>, 8> kPalette = {{{0, 0, 0},
-                                                                   {214, 39, 40},
-                                                                   {31, 119, 180},
-                                                                   {44, 160, 44},
-                                                                   {255, 127, 14},
-                                                                   {148, 103, 189},
-                                                                   {140, 86, 75},
-                                                                   {23, 190, 207}}};
-}  // namespace
+constexpr Rgb kBlack{0, 0, 0}, kGrid{225, 225, 225}, kMarkLine{150, 150, 150};
 
-Image render_line_chart(const LineChart& chart, const LineChartOptions& o) {
-  if (chart.curves.empty())
-    throw std::invalid_argument("line chart \"" + chart.title + "\": no curves");
-  for (const Curve& c : chart.curves) {
+struct PanelSpec {
+  std::string title, y_title;
+  bool log_y = false;
+  const std::vector<Curve>* curves = nullptr;
+};
+
+void check(const LineChart& chart, const PanelSpec& p) {
+  const std::string where = "line chart \"" + chart.title + "\"";
+  if (p.curves->empty()) throw std::invalid_argument(where + ": a panel has no curves");
+  if (p.curves->size() > 2 * kLinePalette.size())
+    throw std::invalid_argument(where + ": more than 16 curves in one panel");
+  for (const Curve& c : *p.curves) {
     if (c.x.empty() || c.x.size() != c.y.size())
-      throw std::invalid_argument("line chart \"" + chart.title + "\": curve \"" + c.name +
+      throw std::invalid_argument(where + ": curve \"" + c.name +
                                   "\" needs as many y as x values (at least one)");
-    if (chart.log_y && std::any_of(c.y.begin(), c.y.end(), [](double v) { return !(v > 0.0); }))
-      throw std::invalid_argument("line chart \"" + chart.title + "\": curve \"" + c.name +
+    for (std::size_t i = 0; i < c.x.size(); ++i)
+      if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i]))
+        throw std::invalid_argument(where + ": curve \"" + c.name + "\" has a value that is not "
+                                    "a finite number");
+    if (p.log_y && std::any_of(c.y.begin(), c.y.end(), [](double v) { return !(v > 0.0); }))
+      throw std::invalid_argument(where + ": curve \"" + c.name +
                                   "\" has a value <= 0 on a log axis");
   }
-  OffscreenRenderer win(o.width, o.height);
-  vtkNew<vtkContextView> view;
-  view->SetRenderWindow(win.window());
-  view->GetRenderer()->SetBackground(1, 1, 1);
-  vtkNew<vtkChartXY> c;
-  view->GetScene()->AddItem(c);
-  c->SetTitle(chart.title.c_str());
-  c->GetTitleProperties()->SetFontSize(std::max(14, o.height / 40));
-  c->SetShowLegend(true);
-  c->GetLegend()->GetLabelProperties()->SetFontSize(std::max(12, o.height / 60));
-  std::vector<vtkSmartPointer<vtkTable>> tables;  // alive until the capture
-  for (std::size_t k = 0; k < chart.curves.size(); ++k) {
-    const Curve& cu = chart.curves[k];
-    auto table = vtkSmartPointer<vtkTable>::New();
-    vtkNew<vtkDoubleArray> x, y;
-    x->SetName("x");
-    y->SetName(cu.name.c_str());
-    table->AddColumn(x);
-    table->AddColumn(y);
-    table->SetNumberOfRows(static_cast<vtkIdType>(cu.x.size()));
-    for (std::size_t i = 0; i < cu.x.size(); ++i) {
-      table->SetValue(static_cast<vtkIdType>(i), 0, cu.x[i]);
-      table->SetValue(static_cast<vtkIdType>(i), 1, cu.y[i]);
-    }
-    tables.push_back(table);
-    vtkPlot* p = c->AddPlot(cu.markers ? vtkChart::POINTS : vtkChart::LINE);
-    p->SetInputData(table, 0, 1);
-    const auto& col = kPalette[k % kPalette.size()];
-    p->SetColor(col[0], col[1], col[2], 255);
-    p->SetWidth(cu.markers ? 4.0 : 2.0);
-    if (cu.markers)
-      if (auto* pts = vtkPlotPoints::SafeDownCast(p)) {
-        pts->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-        pts->SetMarkerSize(std::max(10.0f, static_cast<float>(o.height) / 60.0f));
+}
+
+// Fonts: from the window height, never below a readable size.
+struct Fonts {
+  int title, axis_title, tick, legend;
+  explicit Fonts(int height)
+      : title(std::max(14, height / 40)),
+        axis_title(std::max(12, height / 58)),
+        tick(std::max(11, height / 66)),
+        legend(std::max(11, height / 66)) {}
+};
+}  // namespace
+
+Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineChartInfo* info) {
+  std::vector<PanelSpec> panels{{chart.panel_title, chart.y_title, chart.log_y, &chart.curves}};
+  for (const ChartPanel& p : chart.more_panels)
+    panels.push_back({p.title, p.y_title, p.log_y, &p.curves});
+  for (const PanelSpec& p : panels) check(chart, p);
+
+  // The shared x range: fixed, or every panel's data.
+  double x_lo = 1e300, x_hi = -1e300;
+  for (const PanelSpec& p : panels)
+    for (const Curve& c : *p.curves)
+      for (double x : c.x) {
+        x_lo = std::min(x_lo, x);
+        x_hi = std::max(x_hi, x);
       }
-  }
-  vtkAxis* bottom = c->GetAxis(vtkAxis::BOTTOM);
-  bottom->SetTitle(chart.x_title);
+  const double data_x_lo = x_lo, data_x_hi = x_hi;
   if (chart.x_max > chart.x_min) {
-    bottom->SetBehavior(vtkAxis::FIXED);
-    bottom->SetRange(chart.x_min, chart.x_max);
+    x_lo = chart.x_min;
+    x_hi = chart.x_max;
   }
-  vtkAxis* left = c->GetAxis(vtkAxis::LEFT);
-  left->SetTitle(chart.y_title);
-  left->SetLogScale(chart.log_y);
-  for (vtkAxis* a : {bottom, left}) {
-    a->GetTitleProperties()->SetFontSize(std::max(12, o.height / 55));
-    a->GetLabelProperties()->SetFontSize(std::max(12, o.height / 60));
+  axis_range(x_lo, x_hi, false);
+
+  const Fonts f(o.height);
+  OffscreenRenderer win(o.width, o.height);
+  LabelSet labels;
+  LineChartInfo out;
+  // Title strip.
+  TextStyle title_style{f.title, true, Align::Centre, Align::Centre};
+  title_style.font_px = fitting_font(chart.title, title_style, o.width - 20, 10);
+  const int title_h = chart.title.empty() ? 8 : text_extent("Ag", title_style)[1] + 16;
+  const double title_frac = static_cast<double>(title_h) / o.height;
+  if (!chart.title.empty()) {
+    vtkRenderer* t = win.add_viewport(0, 1 - title_frac, 1, 1);
+    labels.add(t, chart.title, 0.5 * o.width, 0.5 * title_h, title_style);
   }
-  return win.capture();
+  const int n = static_cast<int>(panels.size());
+  const double panel_frac = (1 - title_frac) / n;
+  const int pad = 6, tick_len = 5;
+  const TextStyle tick_style{f.tick};
+  const int tick_h = text_extent("0123456789", tick_style)[1];
+  // Every panel's left margin (y ticks and title) and right margin (legend): the widest wins,
+  // so that the panels' plots line up over the shared x axis.
+  int L_all = 0, R_all = 0;
+  for (int pass = 0; pass < 2; ++pass)
+  for (int k = 0; k < n; ++k) {
+    const PanelSpec& p = panels[k];
+    const bool top = k == 0, bottom = k == n - 1;
+    const double y1f = 1 - title_frac - k * panel_frac, y0f = y1f - panel_frac;
+    const int W = o.width;
+    const int H = static_cast<int>(std::lround(y1f * o.height)) -
+                  static_cast<int>(std::lround(y0f * o.height));
+    // Vertical layout.
+    TextStyle ptitle{f.axis_title, true, Align::Start, Align::End};
+    TextStyle xtitle{f.axis_title, false, Align::Centre, Align::Start};
+    TextStyle mark_style{f.tick, false, Align::Centre, Align::Start};
+    const int ptitle_h = p.title.empty() ? 0 : text_extent("Ag", ptitle)[1] + 4;
+    const int mark_h = top && !chart.x_marks.empty() ? tick_h + tick_h / 2 + 6 : 0;
+    const int xtitle_h = bottom && !chart.x_title.empty() ? text_extent("Ag", xtitle)[1] + 4 : 0;
+    const int T = pad + ptitle_h + mark_h + tick_h / 2 + 2;
+    const int x_label_drop = std::max(tick_len + 3, tick_h / 2 + 3);  // below the plot's bottom
+    const int B = pad + xtitle_h + tick_h + x_label_drop;
+    const int plot_h = H - T - B;
+    vtkRenderer* ren = pass == 1 ? win.add_viewport(0, y0f, 1, y1f) : nullptr;
+    if (plot_h < 3 * tick_h)
+      throw std::invalid_argument("line chart \"" + chart.title + "\": " + std::to_string(n) +
+                                  " panels do not fit in " + std::to_string(o.height) +
+                                  " pixels");
+    // The y data range and ticks.
+    double y_lo = 1e300, y_hi = -1e300;
+    for (const Curve& c : *p.curves)
+      for (double y : c.y) {
+        y_lo = std::min(y_lo, y);
+        y_hi = std::max(y_hi, y);
+      }
+    LineChartInfo::Panel pi;
+    pi.data_x_lo = data_x_lo;
+    pi.data_x_hi = data_x_hi;
+    pi.data_y_lo = y_lo;
+    pi.data_y_hi = y_hi;
+    axis_range(y_lo, y_hi, p.log_y);
+    const std::vector<Tick> yt =
+        axis_ticks(y_lo, y_hi, std::max(2, plot_h / (2 * tick_h + 4)), p.log_y);
+    int ytw = 0;
+    for (const Tick& t : yt) ytw = std::max(ytw, text_extent(t.text, tick_style)[0]);
+    TextStyle ytitle{f.axis_title, false, Align::Centre, Align::Centre, 90.0};
+    ytitle.font_px = fitting_font(p.y_title, ytitle, plot_h, 9);
+    const int ytitle_h = p.y_title.empty() ? 0 : text_extent("Ag", ytitle)[1];
+    const int L = std::max(L_all, pad + ytitle_h + 6 + ytw + tick_len + 4);
+    // Legend: right of the plot, as wide as its longest entry.
+    TextStyle leg{f.legend, false, Align::Start, Align::Centre};
+    const int sample = 28;
+    int leg_w = 0, leg_h = 0;
+    for (int tries = 0; tries < 8; ++tries) {
+      leg_w = 0;
+      leg_h = text_extent("Ag", leg)[1] + 4;
+      for (const Curve& c : *p.curves) leg_w = std::max(leg_w, text_extent(c.name, leg)[0]);
+      if (static_cast<int>(p.curves->size()) * leg_h <= plot_h && leg_w <= W / 4) break;
+      if (leg.font_px <= 8) break;
+      --leg.font_px;
+    }
+    if (pass == 0) {
+      L_all = std::max(L_all, pad + ytitle_h + 6 + ytw + tick_len + 4);
+      R_all = std::max(R_all, pad + sample + 6 + leg_w + 12);
+      continue;
+    }
+    const int R = R_all;
+    const int plot_w = W - L - R;
+    const double px0 = L, px1 = L + plot_w, py0 = B, py1 = B + plot_h;
+    auto X = [&](double x) { return px0 + (x - x_lo) / (x_hi - x_lo) * (px1 - px0); };
+    auto Y = [&](double y) {
+      if (p.log_y) return py0 + std::log(y / y_lo) / std::log(y_hi / y_lo) * (py1 - py0);
+      return py0 + (y - y_lo) / (y_hi - y_lo) * (py1 - py0);
+    };
+    // x ticks: as many as fit with a gap of two characters between labels.
+    std::vector<Tick> xt;
+    for (int max_ticks = 16; max_ticks >= 2; --max_ticks) {
+      xt = axis_ticks(x_lo, x_hi, max_ticks, false);
+      if (chart.x_tick_step > 0.0) {  // multiples of the step, every n-th if they do not fit
+        xt.clear();
+        const double first = std::ceil(x_lo / chart.x_tick_step - 1e-9);
+        const double count = std::floor(x_hi / chart.x_tick_step + 1e-9) - first + 1;
+        const int every = static_cast<int>(std::ceil(count / max_ticks));
+        for (double k = first; k * chart.x_tick_step <= x_hi * (1 + 1e-12) + 1e-12; k += every) {
+          char b[32];
+          const double v = k * chart.x_tick_step + 0.0;  // + 0.0: no "-0"
+          std::snprintf(b, sizeof b, "%g", v);
+          xt.push_back({v, b});
+        }
+      }
+      int widest = 0;
+      for (const Tick& t : xt) widest = std::max(widest, text_extent(t.text, tick_style)[0]);
+      if (xt.size() < 2 || (widest + 2 * f.tick) * static_cast<double>(xt.size() - 1) <=
+                               plot_w * (xt.back().value - xt.front().value) / (x_hi - x_lo))
+        break;
+    }
+    // Grid, marks, curves, frame.
+    std::vector<PixelPoint> grid, ticks;
+    for (const Tick& t : xt) {
+      grid.insert(grid.end(), {{X(t.value), py0}, {X(t.value), py1}});
+      ticks.insert(ticks.end(), {{X(t.value), py0}, {X(t.value), py0 - tick_len}});
+    }
+    for (const Tick& t : yt) {
+      grid.insert(grid.end(), {{px0, Y(t.value)}, {px1, Y(t.value)}});
+      ticks.insert(ticks.end(), {{px0, Y(t.value)}, {px0 - tick_len, Y(t.value)}});
+    }
+    draw_segments_px(ren, grid, kGrid, 1.0);
+    std::vector<PixelPoint> marks;
+    for (const XMark& m : chart.x_marks)
+      if (m.x >= x_lo && m.x <= x_hi) marks.insert(marks.end(), {{X(m.x), py0}, {X(m.x), py1}});
+    draw_segments_px(ren, marks, kMarkLine, 1.0);
+    for (std::size_t c = 0; c < p.curves->size(); ++c) {
+      const Curve& cu = (*p.curves)[c];
+      const LineStyle st = line_style(c);
+      pi.colours.push_back(st.colour);
+      pi.dashed.push_back(st.dashed ? 1 : 0);
+      std::vector<PixelPoint> pts;
+      auto flush = [&] {
+        draw_line_px(ren, pts, st.colour, 2.0, st.dashed);
+        pts.clear();
+      };
+      std::vector<PixelPoint> dots;
+      for (std::size_t i = 0; i < cu.x.size(); ++i) {
+        if (cu.x[i] < x_lo || cu.x[i] > x_hi) {  // outside a fixed x range: the line breaks
+          flush();
+          continue;
+        }
+        (cu.markers ? dots : pts).push_back({X(cu.x[i]), Y(cu.y[i])});
+      }
+      flush();
+      draw_discs_px(ren, dots, st.colour, std::max(4.0, o.height / 160.0));
+      // The legend entry.
+      const double ly = py1 - (static_cast<double>(c) + 0.5) * leg_h;
+      const double lx = px1 + 12;
+      if (cu.markers)
+        draw_discs_px(ren, {{lx + 0.5 * sample, ly}}, st.colour, std::max(4.0, o.height / 160.0));
+      else
+        draw_line_px(ren, {{lx, ly}, {lx + sample, ly}}, st.colour, 2.0, st.dashed);
+      labels.add(ren, cu.name, lx + sample + 6, ly, leg);
+    }
+    draw_segments_px(ren, ticks, kBlack, 1.0);
+    draw_line_px(ren, {{px0, py0}, {px1, py0}, {px1, py1}, {px0, py1}, {px0, py0}}, kBlack, 1.0);
+    // Texts: tick labels, axis titles, panel title, marks.
+    for (const Tick& t : yt)
+      labels.add(ren, t.text, px0 - tick_len - 4, Y(t.value),
+                 TextStyle{f.tick, false, Align::End, Align::Centre});
+    for (const Tick& t : xt)
+      labels.add(ren, t.text, X(t.value), py0 - x_label_drop,
+                 TextStyle{f.tick, false, Align::Centre, Align::End});
+    if (!p.y_title.empty()) labels.add(ren, p.y_title, pad + 0.5 * ytitle_h, 0.5 * (py0 + py1), ytitle);
+    if (xtitle_h > 0) {
+      xtitle.font_px = fitting_font(chart.x_title, xtitle, plot_w, 9);
+      labels.add(ren, chart.x_title, 0.5 * (px0 + px1), pad, xtitle);
+    }
+    if (!p.title.empty()) {
+      ptitle.font_px = fitting_font(p.title, ptitle, W - L - pad, 9);
+      labels.add(ren, p.title, px0, H - pad, ptitle);
+    }
+    if (mark_h > 0) {
+      double last_right = -1e9;
+      for (const XMark& m : chart.x_marks) {
+        if (m.x < x_lo || m.x > x_hi || m.label.empty()) continue;
+        const int w = text_extent(m.label, mark_style)[0];
+        const double x = X(m.x);
+        if (x - 0.5 * w < last_right + 6) continue;  // would touch its neighbour: unlabelled
+        labels.add(ren, m.label, x, py1 + tick_h / 2 + 3, mark_style);
+        last_right = x + 0.5 * w;
+      }
+    }
+    const int top_px = static_cast<int>(std::lround((1 - y1f) * o.height));
+    pi.x_lo = x_lo;
+    pi.x_hi = x_hi;
+    pi.y_lo = y_lo;
+    pi.y_hi = y_hi;
+    pi.plot = {static_cast<int>(px0), top_px + H - static_cast<int>(py1), static_cast<int>(px1),
+               top_px + H - static_cast<int>(py0)};
+    out.panels.push_back(pi);
+  }
+  Image img = win.capture();
+  out.labels = labels.boxes(o.width, o.height);
+  if (info) *info = std::move(out);
+  return img;
 }
 
 }  // namespace ringtwist::viz

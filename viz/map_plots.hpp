@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "viz/image.hpp"
+#include "viz/text_boxes.hpp"
 
 namespace ringtwist::viz {
 
@@ -27,7 +28,13 @@ struct MapPlotOptions {
   double value_max = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// Where things landed, for checking pictures.
+struct MapPlotInfo {
+  double colour_min = 0.0, colour_max = 0.0;  ///< the colour bar's range
+  std::vector<TextBox> labels;
+};
+
 /// Throws std::invalid_argument if the sizes disagree or the grid is empty.
-Image render_map(const MapField& field, const MapPlotOptions& o = {});
+Image render_map(const MapField& field, const MapPlotOptions& o = {}, MapPlotInfo* info = nullptr);
 
 }  // namespace ringtwist::viz

@@ -87,15 +87,21 @@ Image render_area_surface(const mesh::AreaMatrices& a, Flank which, const AreaSu
 Image render_convergence(const ConvergenceSeries& s, const ConvergencePlotOptions& o) {
   return render_api().render_convergence(s, o);
 }
-Image render_pressure_plot(const ringgas::CycleResult& r, const CyclePlotOptions& o) {
-  return render_api().render_pressure_plot(r, o);
+Image render_pressure_plot(const ringgas::CycleResult& r, const CyclePlotOptions& o,
+                           LineChartInfo* info) {
+  return render_api().render_pressure_plot(r, o, info);
 }
 Image render_position_plot(const ringgas::CycleResult& r,
                            const std::vector<std::string>& ring_names, const CyclePlotOptions& o) {
   return render_api().render_position_plot(r, ring_names, o);
 }
-Image render_flow_plot(const ringgas::CycleResult& r, const CyclePlotOptions& o) {
-  return render_api().render_flow_plot(r, o);
+Image render_flow_plot(const ringgas::CycleResult& r, const CyclePlotOptions& o,
+                       LineChartInfo* info) {
+  return render_api().render_flow_plot(r, o, info);
+}
+Image render_cumulative_flow_plot(const ringgas::CycleResult& r, double speed_rpm,
+                                  const CyclePlotOptions& o, LineChartInfo* info) {
+  return render_api().render_cumulative_flow_plot(r, speed_rpm, o, info);
 }
 Image render_film_plot(const ringgas::CycleResult& r, const std::vector<std::string>& ring_names,
                        const CyclePlotOptions& o) {
@@ -113,11 +119,11 @@ Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const Snaps
                              SnapshotLayout* layout) {
   return render_api().render_groove_snapshot(rings, o, layout);
 }
-Image render_line_chart(const LineChart& chart, const LineChartOptions& o) {
-  return render_api().render_line_chart(chart, o);
+Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineChartInfo* info) {
+  return render_api().render_line_chart(chart, o, info);
 }
-Image render_map(const MapField& field, const MapPlotOptions& o) {
-  return render_api().render_map(field, o);
+Image render_map(const MapField& field, const MapPlotOptions& o, MapPlotInfo* info) {
+  return render_api().render_map(field, o, info);
 }
 Image render_ring_3d(const SnapshotRing& ring, const RingViewOptions& o, RingViewInfo* info) {
   return render_api().render_ring_3d(ring, o, info);
@@ -149,6 +155,10 @@ std::string area_matrices_vts_text(const mesh::AreaMatrices& a) {
 }
 void write_area_matrices_vts(const mesh::AreaMatrices& a, const std::string& path) {
   render_api().write_area_matrices_vts(a, path);
+}
+
+std::string renderer_version_text() {
+  return render_api().renderer_version_text();
 }
 
 }  // namespace ringtwist::viz

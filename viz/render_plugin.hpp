@@ -20,12 +20,13 @@
 #include "viz/image.hpp"
 #include "viz/line_chart.hpp"
 #include "viz/map_plots.hpp"
+#include "viz/renderer_info.hpp"
 #include "viz/ring_view_3d.hpp"
 #include "viz/vtk_export.hpp"
 
 namespace ringtwist::viz {
 
-inline constexpr int kRenderApiVersion = 1;
+inline constexpr int kRenderApiVersion = 2;
 
 struct RenderApi {
   int version = kRenderApiVersion;
@@ -35,6 +36,7 @@ struct RenderApi {
   decltype(&::ringtwist::viz::render_pressure_plot) render_pressure_plot = nullptr;
   decltype(&::ringtwist::viz::render_position_plot) render_position_plot = nullptr;
   decltype(&::ringtwist::viz::render_flow_plot) render_flow_plot = nullptr;
+  decltype(&::ringtwist::viz::render_cumulative_flow_plot) render_cumulative_flow_plot = nullptr;
   decltype(&::ringtwist::viz::render_film_plot) render_film_plot = nullptr;
   decltype(&::ringtwist::viz::render_friction_plot) render_friction_plot = nullptr;
   decltype(&::ringtwist::viz::snapshot_ring) snapshot_ring = nullptr;
@@ -51,6 +53,7 @@ struct RenderApi {
   decltype(&::ringtwist::viz::write_pvd) write_pvd = nullptr;
   decltype(&::ringtwist::viz::area_matrices_vts_text) area_matrices_vts_text = nullptr;
   decltype(&::ringtwist::viz::write_area_matrices_vts) write_area_matrices_vts = nullptr;
+  decltype(&::ringtwist::viz::renderer_version_text) renderer_version_text = nullptr;
 };
 
 /// The module's file name, looked for beside the executable (../lib/ and the executable's own

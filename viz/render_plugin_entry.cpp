@@ -13,6 +13,7 @@ ringtwist::viz::RenderApi make_api() {
   a.render_pressure_plot = &v::render_pressure_plot;
   a.render_position_plot = &v::render_position_plot;
   a.render_flow_plot = &v::render_flow_plot;
+  a.render_cumulative_flow_plot = &v::render_cumulative_flow_plot;
   a.render_film_plot = &v::render_film_plot;
   a.render_friction_plot = &v::render_friction_plot;
   a.snapshot_ring = &v::snapshot_ring;
@@ -29,6 +30,7 @@ ringtwist::viz::RenderApi make_api() {
   a.write_pvd = &v::write_pvd;
   a.area_matrices_vts_text = &v::area_matrices_vts_text;
   a.write_area_matrices_vts = &v::write_area_matrices_vts;
+  a.renderer_version_text = &v::renderer_version_text;
   return a;
 }
 

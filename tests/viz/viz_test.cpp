@@ -25,6 +25,7 @@
 #include "viz/groove_snapshot.hpp"
 #include "viz/line_chart.hpp"
 #include "viz/offscreen_renderer.hpp"
+#include "viz/palette.hpp"
 #include "viz/ring_view_3d.hpp"
 #include "viz/scene_helpers.hpp"
 #include "viz/vtk_export.hpp"
@@ -185,7 +186,7 @@ TEST(CyclePlots, ChartsAreDrawn) {
 }
 
 // Curves with their own x (a line and a marker series): both drawn in their palette colours
-// (black, then red (214, 39, 40)); bad input is an error naming the chart and the curve.
+// (black, then vermillion: viz/palette.hpp); bad input is an error naming the chart and the curve.
 TEST(LineChart, CurvesAndMarkersAreDrawnAndBadInputIsAnError) {
   LineChart c;
   c.title = "test";
@@ -215,7 +216,7 @@ TEST(LineChart, CurvesAndMarkersAreDrawnAndBadInputIsAnError) {
     return n;
   };
   EXPECT_GT(count(0, 0, 0), 300);     // the line (and text)
-  EXPECT_GT(count(214, 39, 40), 30);  // the marker and its legend entry
+  EXPECT_GT(count(kLinePalette[1][0], kLinePalette[1][1], kLinePalette[1][2]), 30);  // the marker and its legend entry
   LineChart bad = c;
   bad.curves[0].y.pop_back();
   EXPECT_THROW(render_line_chart(bad), std::invalid_argument);
