@@ -8,28 +8,40 @@ target_include_directories(ringtwist_app_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ringtwist_app_lib PUBLIC ringtwist::io ringtwist::verify ringtwist::studies
                       ringtwist::viz CLI11::CLI11 PRIVATE ringtwist::options)
 
-# The versions a run report names (app/run_report.hpp): ringtwist's, its commit at configure
-# time, and the libraries found for this build (the renderer reports VTK's itself).
+# The versions a run report names (app/run_report.hpp): ringtwist's, the commit it is built
+# from (written at every build, cmake/write_build_versions.cmake), and the libraries found for
+# this build (the renderer reports VTK's itself).
 find_package(SUNDIALS QUIET)
 find_package(Git QUIET)
-set(_commit "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD
-                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE _commit
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _git_rc)
-  if(NOT _git_rc EQUAL 0)
-    set(_commit "unknown")
-  endif()
-endif()
 set(_cholmod "unknown")
-if(CHOLMOD_INCLUDE_DIR AND EXISTS "${CHOLMOD_INCLUDE_DIR}/cholmod.h")
-  file(STRINGS "${CHOLMOD_INCLUDE_DIR}/cholmod.h" _v REGEX "^#define CHOLMOD_(MAIN|SUB|SUBSUB)_VERSION")
-  string(REGEX REPLACE ".*MAIN_VERSION[ \t]+([0-9]+).*SUB_VERSION[ \t]+([0-9]+).*SUBSUB_VERSION[ \t]+([0-9]+).*"
-         "\\1.\\2.\\3" _cholmod "${_v}")
-endif()
-set(RINGTWIST_LIBRARY_VERSIONS "Eigen ${Eigen3_VERSION}; CHOLMOD ${_cholmod}; SUNDIALS ${SUNDIALS_VERSION}; NLopt ${NLopt_VERSION}; toml++ ${tomlplusplus_VERSION}; CLI11 ${CLI11_VERSION}; nlohmann_json ${nlohmann_json_VERSION}")
-set(RINGTWIST_GIT_COMMIT "${_commit}")
-configure_file(build_versions.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/build_versions.hpp @ONLY)
+foreach(_h cholmod_core.h cholmod.h)
+  if(CHOLMOD_INCLUDE_DIR AND EXISTS "${CHOLMOD_INCLUDE_DIR}/${_h}")
+    file(STRINGS "${CHOLMOD_INCLUDE_DIR}/${_h}" _lines REGEX "^#define CHOLMOD_(MAIN|SUB|SUBSUB)_VERSION ")
+    set(_parts "")
+    foreach(_part MAIN SUB SUBSUB)
+      foreach(_l ${_lines})
+        if(_l MATCHES "^#define CHOLMOD_${_part}_VERSION +([0-9]+)")
+          list(APPEND _parts ${CMAKE_MATCH_1})
+        endif()
+      endforeach()
+    endforeach()
+    list(LENGTH _parts _n)
+    if(_n EQUAL 3)
+      list(JOIN _parts "." _cholmod)
+      break()
+    endif()
+  endif()
+endforeach()
+# "Name version|Name version|..." (no semicolons: they would split the command's argument)
+set(_libs "Eigen ${Eigen3_VERSION}|CHOLMOD ${_cholmod}|SUNDIALS ${SUNDIALS_VERSION}|NLopt ${NLopt_VERSION}|toml++ ${tomlplusplus_VERSION}|CLI11 ${CLI11_VERSION}|nlohmann_json ${nlohmann_json_VERSION}")
+set(_versions ${CMAKE_CURRENT_BINARY_DIR}/generated/app/build_versions.hpp)
+add_custom_target(ringtwist_build_versions
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/build_versions.hpp.in -DOUT=${_versions}
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE} -DPROJECT_VERSION=${PROJECT_VERSION}
+          "-DRINGTWIST_LIBRARY_VERSIONS=${_libs}" -P ${PROJECT_SOURCE_DIR}/cmake/write_build_versions.cmake
+  BYPRODUCTS ${_versions} VERBATIM
+  COMMENT "ringtwist: the commit and library versions for run reports")
+add_dependencies(ringtwist_app_lib ringtwist_build_versions)
 target_include_directories(ringtwist_app_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_executable(ringtwist main.cpp)

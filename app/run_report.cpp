@@ -66,11 +66,15 @@ std::string g4(double v) {
 std::vector<std::pair<std::string, std::string>> build_versions() {
   std::vector<std::pair<std::string, std::string>> v;
   v.emplace_back("ringtwist", std::string(RINGTWIST_VERSION) + " (commit " + RINGTWIST_GIT_COMMIT + ")");
-  v.emplace_back("compiler", __VERSION__);
-  // "Name version; Name version; ..." from the build (app/CMakeLists.txt)
+#if defined(__clang__)
+  v.emplace_back("compiler", std::string("clang ") + __clang_version__);
+#elif defined(__GNUC__)
+  v.emplace_back("compiler", std::string("GCC ") + __VERSION__);
+#endif
+  // "Name version|Name version|..." from the build (app/CMakeLists.txt)
   std::stringstream s(RINGTWIST_LIBRARY_VERSIONS);
   std::string item;
-  while (std::getline(s, item, ';')) {
+  while (std::getline(s, item, '|')) {
     const std::size_t b = item.find_first_not_of(' ');
     if (b == std::string::npos) continue;
     item = item.substr(b);
@@ -78,7 +82,11 @@ std::vector<std::pair<std::string, std::string>> build_versions() {
     if (sp == std::string::npos) continue;
     v.emplace_back(item.substr(0, sp), item.substr(sp + 1));
   }
-  v.emplace_back("renderer", viz::renderer_version_text());
+  try {
+    v.emplace_back("renderer", viz::renderer_version_text());
+  } catch (const std::exception& e) {  // a report without pictures needs no renderer
+    v.emplace_back("renderer", std::string("not loaded: ") + e.what());
+  }
   return v;
 }
 

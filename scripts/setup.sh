@@ -18,6 +18,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev  # tests and benchmarks
   python3-dev pybind11-dev python3-numpy python3-pytest  # the Python module (python/) and its tests
   clang-14 libclang-rt-14-dev  # libFuzzer targets of the case readers (fuzz/, scripts/test.sh --fuzz)
+  chromium               # headless browser: the run reports (--report) are tested in it
 )
 
 missing=()

@@ -122,6 +122,10 @@ LineChart pressure_chart(const ringgas::CycleResult& r, const CyclePlotOptions& 
                    [k](const ringgas::CycleRow& row) { return row.volume_pressure_Pa[k] / 1e5; }};
     (k < 2 ? c.curves : lands.curves).push_back(curve_of(r, s));
   }
+  // The top land and the groove behind the top ring follow the chamber within a line's width
+  // for most of the cycle: drawn nested (wide, narrower on top) so that all three show.
+  for (std::size_t k = 0; k < c.curves.size(); ++k)
+    c.curves[k].width_px = 2.0 + 2.5 * static_cast<double>(c.curves.size() - 1 - k);
   if (!lands.curves.empty()) c.more_panels.push_back(std::move(lands));
   return c;
 }

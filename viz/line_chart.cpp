@@ -30,6 +30,8 @@ void check(const LineChart& chart, const PanelSpec& p) {
   if (p.curves->size() > 2 * kLinePalette.size())
     throw std::invalid_argument(where + ": more than 16 curves in one panel");
   for (const Curve& c : *p.curves) {
+    if (!(c.width_px > 0.0 && c.width_px <= 20.0))
+      throw std::invalid_argument(where + ": curve \"" + c.name + "\" needs a line width in (0, 20] px");
     if (c.x.empty() || c.x.size() != c.y.size())
       throw std::invalid_argument(where + ": curve \"" + c.name +
                                   "\" needs as many y as x values (at least one)");
@@ -210,7 +212,7 @@ Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineC
       pi.dashed.push_back(st.dashed ? 1 : 0);
       std::vector<PixelPoint> pts;
       auto flush = [&] {
-        draw_line_px(ren, pts, st.colour, 2.0, st.dashed);
+        draw_line_px(ren, pts, st.colour, cu.width_px, st.dashed);
         pts.clear();
       };
       std::vector<PixelPoint> dots;
@@ -229,7 +231,8 @@ Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineC
       if (cu.markers)
         draw_discs_px(ren, {{lx + 0.5 * sample, ly}}, st.colour, std::max(4.0, o.height / 160.0));
       else
-        draw_line_px(ren, {{lx, ly}, {lx + sample, ly}}, st.colour, 2.0, st.dashed);
+        draw_line_px(ren, {{lx, ly}, {lx + sample, ly}}, st.colour, std::min(cu.width_px, 4.0),
+                     st.dashed);
       labels.add(ren, cu.name, lx + sample + 6, ly, leg);
     }
     draw_segments_px(ren, ticks, kBlack, 1.0);

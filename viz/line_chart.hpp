@@ -23,6 +23,7 @@ struct Curve {
   std::string name;          ///< legend entry
   std::vector<double> x, y;  ///< same length
   bool markers = false;      ///< points (a marker each) instead of a line
+  double width_px = 2.0;     ///< line width (curves that coincide: wider first, drawn nested)
 };
 
 /// A panel below the first one (the first one is the chart's own curves).

@@ -34,6 +34,8 @@ Image render_map(const MapField& f, const MapPlotOptions& o, MapPlotInfo* info) 
   HeatMapSpec s;
   s.x = f.speeds_rpm;
   s.y = f.vacuums_inHg;
+  // Ticks at the grid's own points (a cell per point; a listed grid may be uneven).
+  s.x_by_index = s.y_by_index = true;
   s.values = f.values;
   s.lo = lo;
   s.hi = hi;

@@ -1,7 +1,7 @@
 #pragma once
 // Engine maps as pictures (seed Fig. 32-44): one scalar over speed x manifold vacuum, each grid
-// point a cell coloured by its value (a perceptually ordered blue -> yellow map), speed and
-// vacuum axes with their units and a colour bar with the quantity's name and unit. Points
+// point a cell coloured by its value (viridis, viz/heat_map.hpp), speed and vacuum axes with
+// their units, ticks at the grid's points, and a colour bar with the quantity's name and unit. Points
 // without a value (failed) are left blank (NaN).
 #include <limits>
 #include <string>

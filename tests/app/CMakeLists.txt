@@ -10,3 +10,12 @@ ringtwist_test(app_deactivation_cli_test deactivation_cli_test.cpp LIBS nlohmann
 add_dependencies(app_deactivation_cli_test ringtwist)
 ringtwist_test(app_optimise_cli_test optimise_cli_test.cpp LIBS nlohmann_json::nlohmann_json ringtwist::viz)
 add_dependencies(app_optimise_cli_test ringtwist)
+ringtwist_test(app_run_report_test run_report_test.cpp LIBS ringtwist::app)
+# The run reports in headless Chromium (skipped, exit 77, only when chromium is absent).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME app_report_browser_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.py
+                   $<TARGET_FILE:ringtwist> ${PROJECT_SOURCE_DIR}/cases ${CMAKE_BINARY_DIR}/report_browser)
+  set_tests_properties(app_report_browser_test PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
