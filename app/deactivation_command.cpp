@@ -417,6 +417,7 @@ Pictures slow_pictures(const studies::SlowTransientResult& r, const std::string&
             "reference angle [deg]", "back flow [mg]");
   std::vector<viz::Curve> zeros;
   for (const auto& sp : r.options.speeds) {
+    const int style = static_cast<int>(net.curves.size());  // the marker takes its line's colour
     const std::string label = number_text(sp.speed_rpm) + " rpm";
     viz::Curve f = curve(label), c = curve(label), b = curve(label);
     viz::LineChart pr =
@@ -445,6 +446,7 @@ Pictures slow_pictures(const studies::SlowTransientResult& r, const std::string&
         zeros.push_back(curve("zero net flow, " + label + ": " +
                                   number_text(std::round(z.angle_deg * 10) / 10) + " deg",
                               {z.angle_deg}, {z.residual_net_kg * kMg}, true));
+        zeros.back().style = style;
       }
     std::sort(periodic.begin(), periodic.end());
     for (const auto& [a, v] : periodic) {

@@ -29,7 +29,19 @@ void check(const LineChart& chart, const PanelSpec& p) {
   if (p.curves->empty()) throw std::invalid_argument(where + ": a panel has no curves");
   if (p.curves->size() > 2 * kLinePalette.size())
     throw std::invalid_argument(where + ": more than 16 curves in one panel");
+  for (std::size_t i = 0; i < p.curves->size(); ++i)
+    for (std::size_t j = i + 1; j < p.curves->size(); ++j) {
+      const Curve &a = (*p.curves)[i], &b = (*p.curves)[j];
+      const int sa = a.style >= 0 ? a.style : static_cast<int>(i);
+      const int sb = b.style >= 0 ? b.style : static_cast<int>(j);
+      if (sa == sb && a.markers == b.markers)
+        throw std::invalid_argument(where + ": curves \"" + a.name + "\" and \"" + b.name +
+                                    "\" would be drawn alike");
+    }
   for (const Curve& c : *p.curves) {
+    if (c.style >= static_cast<int>(2 * kLinePalette.size()))
+      throw std::invalid_argument(where + ": curve \"" + c.name + "\" has no palette entry " +
+                                  std::to_string(c.style));
     if (!(c.width_px > 0.0 && c.width_px <= 20.0))
       throw std::invalid_argument(where + ": curve \"" + c.name + "\" needs a line width in (0, 20] px");
     if (c.x.empty() || c.x.size() != c.y.size())
@@ -46,13 +58,18 @@ void check(const LineChart& chart, const PanelSpec& p) {
 }
 
 // Fonts: from the window height, never below a readable size.
+// Fonts: from the window height, never below a readable size unless the panels need room
+// (scale < 1: a small picture with many panels).
 struct Fonts {
   int title, axis_title, tick, legend;
-  explicit Fonts(int height)
-      : title(std::max(14, height / 40)),
-        axis_title(std::max(12, height / 58)),
-        tick(std::max(11, height / 66)),
-        legend(std::max(11, height / 66)) {}
+  Fonts(int height, double scale)
+      : title(sized(std::max(14, height / 40), scale)),
+        axis_title(sized(std::max(12, height / 58), scale)),
+        tick(sized(std::max(11, height / 66), scale)),
+        legend(sized(std::max(11, height / 66), scale)) {}
+  static int sized(int px, double scale) {
+    return std::max(7, static_cast<int>(std::lround(px * scale)));
+  }
 };
 }  // namespace
 
@@ -77,7 +94,26 @@ Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineC
   }
   axis_range(x_lo, x_hi, false);
 
-  const Fonts f(o.height);
+  // The largest fonts with which every panel keeps a plot at least three tick labels high.
+  const int n_panels = static_cast<int>(panels.size());
+  auto fits = [&](const Fonts& g) {
+    const TextStyle ts{g.title, true};
+    const int th = chart.title.empty() ? 8 : text_extent("Ag", ts)[1] + 16;
+    const int tick_h = text_extent("0123456789", TextStyle{g.tick})[1];
+    const int axis_h = text_extent("Ag", TextStyle{g.axis_title, true})[1];
+    const double panel_h = static_cast<double>(o.height - th) / n_panels;
+    for (int k = 0; k < n_panels; ++k) {
+      const int T = 6 + (panels[k].title.empty() ? 0 : axis_h + 4) +
+                    (k == 0 && !chart.x_marks.empty() ? tick_h + tick_h / 2 + 6 : 0) + tick_h / 2 + 2;
+      const int B = 6 + (k == n_panels - 1 && !chart.x_title.empty() ? axis_h + 4 : 0) + tick_h +
+                    std::max(8, tick_h / 2 + 3);
+      if (panel_h - 1 - T - B < 3 * tick_h) return false;
+    }
+    return true;
+  };
+  double scale = 1.0;
+  while (scale > 0.4 && !fits(Fonts(o.height, scale))) scale *= 0.9;
+  const Fonts f(o.height, scale);
   OffscreenRenderer win(o.width, o.height);
   LabelSet labels;
   LineChartInfo out;
@@ -177,9 +213,9 @@ Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineC
         const double first = std::ceil(x_lo / chart.x_tick_step - 1e-9);
         const double count = std::floor(x_hi / chart.x_tick_step + 1e-9) - first + 1;
         const int every = static_cast<int>(std::ceil(count / max_ticks));
-        for (double k = first; k * chart.x_tick_step <= x_hi * (1 + 1e-12) + 1e-12; k += every) {
+        for (double m = first; m * chart.x_tick_step <= x_hi * (1 + 1e-12) + 1e-12; m += every) {
           char b[32];
-          const double v = k * chart.x_tick_step + 0.0;  // + 0.0: no "-0"
+          const double v = m * chart.x_tick_step + 0.0;  // + 0.0: no "-0"
           std::snprintf(b, sizeof b, "%g", v);
           xt.push_back({v, b});
         }
@@ -207,9 +243,10 @@ Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineC
     draw_segments_px(ren, marks, kMarkLine, 1.0);
     for (std::size_t c = 0; c < p.curves->size(); ++c) {
       const Curve& cu = (*p.curves)[c];
-      const LineStyle st = line_style(c);
+      const LineStyle st = line_style(cu.style >= 0 ? static_cast<std::size_t>(cu.style) : c);
       pi.colours.push_back(st.colour);
       pi.dashed.push_back(st.dashed ? 1 : 0);
+      pi.markers.push_back(cu.markers ? 1 : 0);
       std::vector<PixelPoint> pts;
       auto flush = [&] {
         draw_line_px(ren, pts, st.colour, cu.width_px, st.dashed);

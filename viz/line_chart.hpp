@@ -24,6 +24,9 @@ struct Curve {
   std::vector<double> x, y;  ///< same length
   bool markers = false;      ///< points (a marker each) instead of a line
   double width_px = 2.0;     ///< line width (curves that coincide: wider first, drawn nested)
+  /// The palette entry (viz/palette.hpp) to draw with; -1: the curve's place in its panel. A
+  /// marker series may take its line's entry (the zero crossing of a speed's curve).
+  int style = -1;
 };
 
 /// A panel below the first one (the first one is the chart's own curves).
@@ -64,14 +67,16 @@ struct LineChartInfo {
     PixelBox plot;                                                      ///< the plot area
     std::vector<std::array<unsigned char, 3>> colours;                  ///< per curve
     std::vector<char> dashed;                                           ///< per curve
+    std::vector<char> markers;                                          ///< per curve
   };
   std::vector<Panel> panels;
   std::vector<TextBox> labels;  ///< every text of the picture (viz/text_boxes.hpp)
 };
 
 /// Throws std::invalid_argument for a panel without curves, an empty curve, x and y of
-/// different lengths, a value that is not finite, a non-positive value on a log axis, or a
-/// panel with more than 16 curves.
+/// different lengths, a value that is not finite, a non-positive value on a log axis, a
+/// panel with more than 16 curves, or two curves of a panel drawn alike (the same style and
+/// both lines or both markers).
 Image render_line_chart(const LineChart& chart, const LineChartOptions& o = {},
                         LineChartInfo* info = nullptr);
 

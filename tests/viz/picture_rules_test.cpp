@@ -128,7 +128,9 @@ void expect_axes_span_data(const LineChartInfo& info, bool fixed_x, const std::s
     }
     for (std::size_t i = 0; i < p.colours.size(); ++i)
       for (std::size_t j = i + 1; j < p.colours.size(); ++j)
-        EXPECT_FALSE(p.colours[i] == p.colours[j] && p.dashed[i] == p.dashed[j]) << picture;
+        EXPECT_FALSE(p.colours[i] == p.colours[j] && p.dashed[i] == p.dashed[j] &&
+                     p.markers[i] == p.markers[j])
+            << picture;
   }
 }
 
@@ -277,9 +279,18 @@ TEST(LineChart, TheLegendSitsBesideThePlotAndTheMarksAreLabelledOnce) {
   expect_readable(info.labels, "legend");
   expect_axes_span_data(info, false, "legend");
   ASSERT_EQ(info.panels.size(), 1u);
-  for (const TextBox& b : info.labels)
-    if (b.text.find("rpm") != std::string::npos) EXPECT_GE(b.box.x0, info.panels[0].plot.x1) << b.text;
+  for (const TextBox& b : info.labels) {
+    if (b.text.find("rpm") != std::string::npos) {
+      EXPECT_GE(b.box.x0, info.panels[0].plot.x1) << b.text;
+    }
+  }
   EXPECT_TRUE(info.panels[0].dashed[8]);  // the ninth curve: the palette again, dashed
+  // A marker series may share its line's colour; two lines drawn alike are an error.
+  LineChart same = c;
+  same.curves[9].style = 0;  // the markers of the first curve's colour: allowed
+  EXPECT_NO_THROW(render_line_chart(same, {600, 400}));
+  same.curves[1].style = 0;  // a second line like the first: refused
+  EXPECT_THROW(render_line_chart(same, {600, 400}), std::invalid_argument);
 }
 
 }  // namespace

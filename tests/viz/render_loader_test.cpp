@@ -4,7 +4,9 @@
 // process (gtest_discover_tests), so each starts with the module not loaded.
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -55,6 +57,24 @@ TEST(RenderLoader, VtkIsLoadedOnlyAtTheFirstPicture) {
   EXPECT_TRUE(mapped(kRenderLibraryName));
   EXPECT_TRUE(mapped("libvtkRenderingCore"));
   EXPECT_TRUE(mapped("libOSMesa"));
+}
+
+// Every entry of the module's table is set (a function added to the table but not to
+// render_plugin_entry.cpp would be a null call), and the newest ones answer.
+TEST(RenderLoader, EveryTableEntryIsSet) {
+  ::unsetenv("DISPLAY");
+  ::unsetenv("RINGTWIST_RENDER_LIBRARY");
+  const RenderApi& api = render_api();
+  // The entries are function pointers after the version and size fields.
+  constexpr std::size_t kFirst = offsetof(RenderApi, render_area_surface);
+  static_assert((sizeof(RenderApi) - kFirst) % sizeof(void (*)()) == 0);
+  const auto* bytes = reinterpret_cast<const unsigned char*>(&api);
+  for (std::size_t at = kFirst; at < sizeof(RenderApi); at += sizeof(void (*)())) {
+    void (*entry)() = nullptr;
+    std::memcpy(&entry, bytes + at, sizeof entry);
+    EXPECT_NE(entry, nullptr) << "table entry at byte " << at;
+  }
+  EXPECT_EQ(renderer_version_text().rfind("VTK 9", 0), 0u) << renderer_version_text();
 }
 
 TEST(RenderLoader, PngRoundTripThroughTheModule) {
