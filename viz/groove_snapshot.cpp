@@ -132,11 +132,12 @@ Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const Snaps
     const int wf = text_extent(flank, legend)[0], wl = text_extent(liner, legend)[0];
     const double y = 0.5 * strip_h;
     double x = o.width - 10 - wl;
+    Canvas cv(title);
     labels.add(title, liner, x, y, legend);
-    draw_discs_px(title, {{x - dot - 6, y}}, kLinerContact, dot);
+    draw_discs_px(cv, {{x - dot - 6, y}}, kLinerContact, dot);
     x -= 2 * dot + 30 + wf;
     labels.add(title, flank, x, y, legend);
-    draw_discs_px(title, {{x - dot - 6, y}}, kFlankContact, dot);
+    draw_discs_px(cv, {{x - dot - 6, y}}, kFlankContact, dot);
     TextStyle ts{std::max(14, o.height / 40), true, Align::Start, Align::Centre};
     ts.font_px = fitting_font(head, ts, static_cast<int>(x) - 2 * dot - 40, 10);
     labels.add(title, head, 10, y, ts);
@@ -229,7 +230,8 @@ Image render_groove_snapshot(const std::vector<SnapshotRing>& rings, const Snaps
         const double len = bar_um * px_per_um;
         const TextStyle bar_style{bottom_style.font_px, false, Align::Start, Align::Centre,
                                   0.0, kText, true};
-        draw_segments_px(ren, {{margin + 2.0, by}, {margin + 2.0 + len, by}, {margin + 2.0, by - 4},
+        Canvas cv(ren);
+        draw_segments_px(cv, {{margin + 2.0, by}, {margin + 2.0 + len, by}, {margin + 2.0, by - 4},
                                {margin + 2.0, by + 4}, {margin + 2.0 + len, by - 4},
                                {margin + 2.0 + len, by + 4}},
                          {0, 0, 0}, 2.0);

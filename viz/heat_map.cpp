@@ -61,35 +61,6 @@ std::vector<Tick> ticks(const std::vector<double>& g, bool by_index, double lo, 
   return t;
 }
 
-void cells(vtkRenderer* r, const std::vector<std::array<double, 4>>& rects,
-           const std::vector<std::array<unsigned char, 3>>& colours) {
-  vtkNew<vtkPolyData> pd;
-  vtkNew<vtkPoints> pts;
-  vtkNew<vtkCellArray> polys;
-  vtkNew<vtkUnsignedCharArray> rgb;
-  rgb->SetNumberOfComponents(3);
-  for (std::size_t k = 0; k < rects.size(); ++k) {
-    const auto& q = rects[k];
-    const vtkIdType ids[4] = {pts->InsertNextPoint(q[0], q[1], 0), pts->InsertNextPoint(q[2], q[1], 0),
-                              pts->InsertNextPoint(q[2], q[3], 0), pts->InsertNextPoint(q[0], q[3], 0)};
-    polys->InsertNextCell(4, ids);
-    rgb->InsertNextTypedTuple(colours[k].data());
-  }
-  pd->SetPoints(pts);
-  pd->SetPolys(polys);
-  pd->GetCellData()->SetScalars(rgb);
-  vtkNew<vtkCoordinate> viewport;
-  viewport->SetCoordinateSystemToViewport();
-  vtkNew<vtkPolyDataMapper2D> m;
-  m->SetInputData(pd);
-  m->SetTransformCoordinate(viewport);
-  m->SetColorModeToDirectScalars();
-  m->ScalarVisibilityOn();
-  m->SetScalarModeToUseCellData();
-  vtkNew<vtkActor2D> a;
-  a->SetMapper(m);
-  r->AddActor2D(a);
-}
 }  // namespace
 
 std::array<unsigned char, 3> viridis(double t) {
@@ -152,7 +123,7 @@ HeatMapLayout draw_heat_map(vtkRenderer* r, int W, int H, const HeatMapSpec& s, 
   auto X = [&](double v) { return px0 + (v - lay.x_lo) / (lay.x_hi - lay.x_lo) * plot_w; };
   auto Y = [&](double v) { return py0 + (v - lay.y_lo) / (lay.y_hi - lay.y_lo) * plot_h; };
   std::vector<std::array<double, 4>> rects;
-  std::vector<std::array<unsigned char, 3>> colours;
+  std::vector<Rgb> colours;
   for (std::size_t i = 0; i < nx; ++i)
     for (std::size_t j = 0; j < ny; ++j) {
       const double v = s.values[i * ny + j];
@@ -160,7 +131,8 @@ HeatMapLayout draw_heat_map(vtkRenderer* r, int W, int H, const HeatMapSpec& s, 
       rects.push_back({X(ex[i]), Y(ey[j]), X(ex[i + 1]), Y(ey[j + 1])});
       colours.push_back(viridis((v - s.lo) / (s.hi - s.lo)));
     }
-  cells(r, rects, colours);
+  Canvas cv(r);
+  fill_cells_px(cv, rects, colours);
   // x ticks: as many as fit.
   std::vector<Tick> xt;
   for (int max_ticks = 16; max_ticks >= 2; --max_ticks) {
@@ -173,8 +145,8 @@ HeatMapLayout draw_heat_map(vtkRenderer* r, int W, int H, const HeatMapSpec& s, 
   std::vector<PixelPoint> tk;
   for (const Tick& t : xt) tk.insert(tk.end(), {{X(t.value), py0}, {X(t.value), py0 - tick_len}});
   for (const Tick& t : yt) tk.insert(tk.end(), {{px0, Y(t.value)}, {px0 - tick_len, Y(t.value)}});
-  draw_segments_px(r, tk, black, 1.0);
-  draw_line_px(r, {{px0, py0}, {px1, py0}, {px1, py1}, {px0, py1}, {px0, py0}}, black, 1.0);
+  draw_segments_px(cv, tk, black, 1.0);
+  draw_line_px(cv, {{px0, py0}, {px1, py0}, {px1, py1}, {px0, py1}, {px0, py0}}, black, 1.0);
   for (const Tick& t : xt)
     labels.add(r, t.text, X(t.value), py0 - drop, TextStyle{s.tick_font, false, Align::Centre, Align::End});
   for (const Tick& t : yt)
@@ -189,20 +161,20 @@ HeatMapLayout draw_heat_map(vtkRenderer* r, int W, int H, const HeatMapSpec& s, 
   // The colour bar: 64 slices over [lo, hi], tick labels right of it, title above.
   const double bx0 = px1 + 16, bx1 = bx0 + bar_w;
   std::vector<std::array<double, 4>> slices;
-  std::vector<std::array<unsigned char, 3>> sc;
+  std::vector<Rgb> sc;
   for (int k = 0; k < 64; ++k) {
     slices.push_back({bx0, py0 + plot_h * k / 64.0, bx1, py0 + plot_h * (k + 1) / 64.0});
     sc.push_back(viridis((k + 0.5) / 64.0));
   }
-  cells(r, slices, sc);
-  draw_line_px(r, {{bx0, py0}, {bx1, py0}, {bx1, py1}, {bx0, py1}, {bx0, py0}}, black, 1.0);
+  fill_cells_px(cv, slices, sc);
+  draw_line_px(cv, {{bx0, py0}, {bx1, py0}, {bx1, py1}, {bx0, py1}, {bx0, py0}}, black, 1.0);
   std::vector<PixelPoint> btk;
   auto BY = [&](double v) { return py0 + (v - s.lo) / (s.hi - s.lo) * plot_h; };
   for (const Tick& t : bt) {
     btk.insert(btk.end(), {{bx1, BY(t.value)}, {bx1 + 4, BY(t.value)}});
     labels.add(r, t.text, bx1 + 6, BY(t.value), TextStyle{s.tick_font, false, Align::Start, Align::Centre});
   }
-  draw_segments_px(r, btk, black, 1.0);
+  draw_segments_px(cv, btk, black, 1.0);
   labels.add(r, s.bar_title, W - pad, py1 + th / 2 + 4, bar_title);
   return lay;
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 
 #include "viz/axis_ticks.hpp"
@@ -154,6 +155,7 @@ Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineC
     const int B = pad + xtitle_h + tick_h + x_label_drop;
     const int plot_h = H - T - B;
     vtkRenderer* ren = pass == 1 ? win.add_viewport(0, y0f, 1, y1f) : nullptr;
+    std::unique_ptr<Canvas> canvas = pass == 1 ? std::make_unique<Canvas>(ren) : nullptr;
     if (plot_h < 3 * tick_h)
       throw std::invalid_argument("line chart \"" + chart.title + "\": " + std::to_string(n) +
                                   " panels do not fit in " + std::to_string(o.height) +
@@ -236,11 +238,11 @@ Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineC
       grid.insert(grid.end(), {{px0, Y(t.value)}, {px1, Y(t.value)}});
       ticks.insert(ticks.end(), {{px0, Y(t.value)}, {px0 - tick_len, Y(t.value)}});
     }
-    draw_segments_px(ren, grid, kGrid, 1.0);
+    draw_segments_px(*canvas, grid, kGrid, 1.0);
     std::vector<PixelPoint> marks;
     for (const XMark& m : chart.x_marks)
       if (m.x >= x_lo && m.x <= x_hi) marks.insert(marks.end(), {{X(m.x), py0}, {X(m.x), py1}});
-    draw_segments_px(ren, marks, kMarkLine, 1.0);
+    draw_segments_px(*canvas, marks, kMarkLine, 1.0);
     for (std::size_t c = 0; c < p.curves->size(); ++c) {
       const Curve& cu = (*p.curves)[c];
       const LineStyle st = line_style(cu.style >= 0 ? static_cast<std::size_t>(cu.style) : c);
@@ -249,7 +251,9 @@ Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineC
       pi.markers.push_back(cu.markers ? 1 : 0);
       std::vector<PixelPoint> pts;
       auto flush = [&] {
-        draw_line_px(ren, pts, st.colour, cu.width_px, st.dashed);
+        draw_line_px(*canvas, pts, st.colour, cu.width_px, st.dashed);
+        // Wide lines are drawn segment by segment: round joins close the gaps between them.
+        if (cu.width_px > 2.5 && !st.dashed) draw_discs_px(*canvas, pts, st.colour, 0.5 * cu.width_px);
         pts.clear();
       };
       std::vector<PixelPoint> dots;
@@ -261,19 +265,19 @@ Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineC
         (cu.markers ? dots : pts).push_back({X(cu.x[i]), Y(cu.y[i])});
       }
       flush();
-      draw_discs_px(ren, dots, st.colour, std::max(4.0, o.height / 160.0));
+      draw_discs_px(*canvas, dots, st.colour, std::max(4.0, o.height / 160.0));
       // The legend entry.
       const double ly = py1 - (static_cast<double>(c) + 0.5) * leg_h;
       const double lx = px1 + 12;
       if (cu.markers)
-        draw_discs_px(ren, {{lx + 0.5 * sample, ly}}, st.colour, std::max(4.0, o.height / 160.0));
+        draw_discs_px(*canvas, {{lx + 0.5 * sample, ly}}, st.colour, std::max(4.0, o.height / 160.0));
       else
-        draw_line_px(ren, {{lx, ly}, {lx + sample, ly}}, st.colour, std::min(cu.width_px, 4.0),
+        draw_line_px(*canvas, {{lx, ly}, {lx + sample, ly}}, st.colour, std::min(cu.width_px, 4.0),
                      st.dashed);
       labels.add(ren, cu.name, lx + sample + 6, ly, leg);
     }
-    draw_segments_px(ren, ticks, kBlack, 1.0);
-    draw_line_px(ren, {{px0, py0}, {px1, py0}, {px1, py1}, {px0, py1}, {px0, py0}}, kBlack, 1.0);
+    draw_segments_px(*canvas, ticks, kBlack, 1.0);
+    draw_line_px(*canvas, {{px0, py0}, {px1, py0}, {px1, py1}, {px0, py1}, {px0, py0}}, kBlack, 1.0);
     // Texts: tick labels, axis titles, panel title, marks.
     for (const Tick& t : yt)
       labels.add(ren, t.text, px0 - tick_len - 4, Y(t.value),

@@ -2,6 +2,8 @@
 
 #include <vtkActor2D.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkCoordinate.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
@@ -16,7 +18,7 @@
 namespace ringtwist::viz {
 
 namespace {
-void add(vtkRenderer* r, vtkPolyData* pd, const Rgb& c, double width) {
+void add(Canvas& r, vtkPolyData* pd, const Rgb& c, double width) {
   vtkNew<vtkCoordinate> viewport;
   viewport->SetCoordinateSystemToViewport();
   vtkNew<vtkPolyDataMapper2D> m;
@@ -26,7 +28,7 @@ void add(vtkRenderer* r, vtkPolyData* pd, const Rgb& c, double width) {
   a->SetMapper(m);
   a->GetProperty()->SetColor(c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
   if (width > 0) a->GetProperty()->SetLineWidth(static_cast<float>(width));
-  r->AddActor2D(a);
+  r.add(a);
 }
 
 // Splits a polyline into dashes of `on` pixels every `on + off`.
@@ -73,7 +75,47 @@ void polyline(vtkPolyData* pd, vtkPoints* pts, vtkCellArray* lines,
 }
 }  // namespace
 
-void draw_line_px(vtkRenderer* r, const std::vector<PixelPoint>& p, const Rgb& c, double width,
+void Canvas::add(vtkActor2D* a) {
+  pending_.emplace_back(a);
+}
+
+void Canvas::flush() {
+  for (auto it = pending_.rbegin(); it != pending_.rend(); ++it) renderer_->AddActor2D(*it);
+  pending_.clear();
+}
+
+void fill_cells_px(Canvas& r, const std::vector<std::array<double, 4>>& rects,
+                   const std::vector<Rgb>& colours) {
+  if (rects.empty()) return;
+  vtkNew<vtkPolyData> pd;
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  for (std::size_t k = 0; k < rects.size(); ++k) {
+    const auto& q = rects[k];
+    const vtkIdType ids[4] = {pts->InsertNextPoint(q[0], q[1], 0), pts->InsertNextPoint(q[2], q[1], 0),
+                              pts->InsertNextPoint(q[2], q[3], 0), pts->InsertNextPoint(q[0], q[3], 0)};
+    polys->InsertNextCell(4, ids);
+    rgb->InsertNextTypedTuple(colours[k].data());
+  }
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  pd->GetCellData()->SetScalars(rgb);
+  vtkNew<vtkCoordinate> viewport;
+  viewport->SetCoordinateSystemToViewport();
+  vtkNew<vtkPolyDataMapper2D> m;
+  m->SetInputData(pd);
+  m->SetTransformCoordinate(viewport);
+  m->SetColorModeToDirectScalars();
+  m->ScalarVisibilityOn();
+  m->SetScalarModeToUseCellData();
+  vtkNew<vtkActor2D> a;
+  a->SetMapper(m);
+  r.add(a);
+}
+
+void draw_line_px(Canvas& r, const std::vector<PixelPoint>& p, const Rgb& c, double width,
                   bool dashed) {
   if (p.size() < 2) return;
   vtkNew<vtkPolyData> pd;
@@ -88,7 +130,7 @@ void draw_line_px(vtkRenderer* r, const std::vector<PixelPoint>& p, const Rgb& c
   add(r, pd, c, width);
 }
 
-void draw_segments_px(vtkRenderer* r, const std::vector<PixelPoint>& ends, const Rgb& c,
+void draw_segments_px(Canvas& r, const std::vector<PixelPoint>& ends, const Rgb& c,
                       double width) {
   if (ends.size() < 2) return;
   vtkNew<vtkPolyData> pd;
@@ -100,7 +142,7 @@ void draw_segments_px(vtkRenderer* r, const std::vector<PixelPoint>& ends, const
   add(r, pd, c, width);
 }
 
-void draw_discs_px(vtkRenderer* r, const std::vector<PixelPoint>& centres, const Rgb& c,
+void draw_discs_px(Canvas& r, const std::vector<PixelPoint>& centres, const Rgb& c,
                    double radius) {
   if (centres.empty()) return;
   vtkNew<vtkPolyData> pd;
@@ -120,7 +162,7 @@ void draw_discs_px(vtkRenderer* r, const std::vector<PixelPoint>& centres, const
   add(r, pd, c, 0);
 }
 
-void fill_rect_px(vtkRenderer* r, double x0, double y0, double x1, double y1, const Rgb& c) {
+void fill_rect_px(Canvas& r, double x0, double y0, double x1, double y1, const Rgb& c) {
   vtkNew<vtkPolyData> pd;
   vtkNew<vtkPoints> pts;
   vtkNew<vtkCellArray> polys;

@@ -26,6 +26,7 @@
 #include "viz/map_plots.hpp"
 #include "viz/offscreen_renderer.hpp"
 #include "viz/palette.hpp"
+#include "viz/plot_2d.hpp"
 
 namespace ringtwist::viz {
 namespace {
@@ -88,6 +89,25 @@ TEST(Labels, TheBoxVtkReportsHoldsTheTextsPixels) {
       EXPECT_NEAR(h, ext[1], 3);
     }
   }
+}
+
+// What is drawn later lies on top (curves over the grid, narrow curves over the wide ones they
+// coincide with).
+TEST(Plot2d, LaterDrawingsLieOnTop) {
+  OffscreenRenderer win(100, 100);
+  {
+    Canvas r(win.add_viewport(0, 0, 1, 1));
+    draw_line_px(r, {{10, 50}, {90, 50}}, {255, 0, 0}, 10);
+    draw_line_px(r, {{50, 10}, {50, 90}}, {0, 0, 255}, 4);
+    fill_rect_px(r, 70, 70, 90, 90, {0, 255, 0});
+    draw_discs_px(r, {{80, 80}}, {0, 0, 0}, 4);
+  }
+  const Image img = win.capture();
+  const unsigned char* p = img.pixel(50, 50);
+  EXPECT_EQ(p[0], 0);
+  EXPECT_EQ(p[2], 255);
+  const unsigned char* q = img.pixel(80, 20);  // row 20 from the top: y = 80
+  EXPECT_EQ(q[0] + q[1] + q[2], 0);
 }
 
 TEST(Palette, ColoursAreDistinctAndAPanelNeverRepeatsAStyle) {
