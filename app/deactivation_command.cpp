@@ -268,6 +268,10 @@ Pictures fast_pictures(const studies::FastTransientResult& r, const std::string&
     for (std::size_t v = 0; v < r.volume_names.size(); ++v)
       pr.curves.push_back(
           curve(r.volume_names[v], t.crank_angle_deg, scaled(t.volume_pressure_Pa[v], 1e-5)));
+    // The top land and the groove behind the top ring follow the chamber within a line's
+    // width: drawn nested (widest first) so that all three show, as in the cycle's pressures.
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, pr.curves.size()); ++k)
+      pr.curves[k].width_px = 2.0 + 2.5 * static_cast<double>(std::min<std::size_t>(3, pr.curves.size()) - 1 - k);
     out.emplace_back("fast_pressure_" + rpm_text(f.speed_rpm) + ".png",
                      viz::render_line_chart(pr, po));
     viz::LineChart rings =

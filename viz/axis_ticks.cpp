@@ -75,6 +75,16 @@ std::vector<Tick> axis_ticks(double lo, double hi, int max_ticks, bool log) {
     return std::string(b);
   };
   std::vector<Tick> t;
+  // Two or three decades: 1-2-5 steps when they fit, else the decades alone.
+  if (k1 - k0 + 1 >= 2 && k1 - k0 + 1 <= 3) {
+    for (int k = k0 - 1; k <= k1; ++k)
+      for (double m : {1.0, 2.0, 5.0}) {
+        const double v = m * std::pow(10.0, k);
+        if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) t.push_back({v, label(v)});
+      }
+    if (static_cast<int>(t.size()) <= max_ticks) return t;
+    t.clear();
+  }
   if (k1 - k0 + 1 >= 2) {
     const int every = (k1 - k0 + max_ticks) / max_ticks;
     for (int k = k0; k <= k1; k += every) t.push_back({std::pow(10.0, k), label(std::pow(10.0, k))});

@@ -11,8 +11,9 @@ struct Tick {
   std::string text;
 };
 
-/// Linear: steps of 1, 2, 2.5 or 5 times a power of ten. Log (lo > 0): the decades inside the
-/// range (every n-th if too many), else 1-2-5 per decade, else linear steps.
+/// Linear: steps of 1, 2, 2.5 or 5 times a power of ten. Log (lo > 0): 1-2-5 per decade over
+/// up to three decades when they fit, else the decades inside the range (every n-th if too
+/// many), else linear steps.
 std::vector<Tick> axis_ticks(double lo, double hi, int max_ticks, bool log);
 
 /// The range an axis gets for data in [lo, hi]: the data's own, widened only when it is a

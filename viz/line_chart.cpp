@@ -89,6 +89,10 @@ Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineC
         x_hi = std::max(x_hi, x);
       }
   const double data_x_lo = x_lo, data_x_hi = x_hi;
+  bool integer_x = true;
+  for (const PanelSpec& p : panels)
+    for (const Curve& c : *p.curves)
+      for (double x : c.x) integer_x = integer_x && x == std::round(x);
   if (chart.x_max > chart.x_min) {
     x_lo = chart.x_min;
     x_hi = chart.x_max;
@@ -210,14 +214,21 @@ Image render_line_chart(const LineChart& chart, const LineChartOptions& o, LineC
     std::vector<Tick> xt;
     for (int max_ticks = 16; max_ticks >= 2; --max_ticks) {
       xt = axis_ticks(x_lo, x_hi, max_ticks, false);
-      if (chart.x_tick_step > 0.0) {  // multiples of the step, every n-th if they do not fit
+      // Counted data (cycles, evaluations) gets whole-number ticks.
+      const bool fractional = std::any_of(xt.begin(), xt.end(), [](const Tick& t) {
+        return t.value != std::round(t.value);
+      });
+      const double step = chart.x_tick_step > 0.0 ? chart.x_tick_step
+                          : integer_x && fractional ? 1.0
+                                                    : 0.0;
+      if (step > 0.0) {  // multiples of the step, every n-th if they do not fit
         xt.clear();
-        const double first = std::ceil(x_lo / chart.x_tick_step - 1e-9);
-        const double count = std::floor(x_hi / chart.x_tick_step + 1e-9) - first + 1;
+        const double first = std::ceil(x_lo / step - 1e-9);
+        const double count = std::floor(x_hi / step + 1e-9) - first + 1;
         const int every = static_cast<int>(std::ceil(count / max_ticks));
-        for (double m = first; m * chart.x_tick_step <= x_hi * (1 + 1e-12) + 1e-12; m += every) {
+        for (double m = first; m * step <= x_hi * (1 + 1e-12) + 1e-12; m += every) {
           char b[32];
-          const double v = m * chart.x_tick_step + 0.0;  // + 0.0: no "-0"
+          const double v = m * step + 0.0;  // + 0.0: no "-0"
           std::snprintf(b, sizeof b, "%g", v);
           xt.push_back({v, b});
         }

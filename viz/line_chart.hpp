@@ -49,7 +49,8 @@ struct LineChart {
   std::string panel_title;              ///< the first panel's title (optional)
   /// Fixed x range when x_max > x_min (else fitted to the data).
   double x_min = 0.0, x_max = 0.0;
-  /// Ticks at multiples of this step when > 0 (crank angles: 90 deg), else round numbers.
+  /// Ticks at multiples of this step when > 0 (crank angles: 90 deg), else round numbers
+  /// (whole numbers when every x is one: cycles, evaluations).
   double x_tick_step = 0.0;
   std::vector<ChartPanel> more_panels;  ///< stacked below the first, sharing its x axis
   std::vector<XMark> x_marks;

@@ -44,7 +44,9 @@ TEST(AxisTicks, RoundNumbersInsideTheRangeAtMostAsManyAsAsked) {
       EXPECT_GE(t[i].value, c.lo - 1e-12 * std::abs(c.lo)) << t[i].text;
       EXPECT_LE(t[i].value, c.hi + 1e-12 * std::abs(c.hi)) << t[i].text;
       EXPECT_NE(t[i].text, "-0");
-      if (i > 0) EXPECT_NE(t[i].text, t[i - 1].text);  // distinct labels
+      if (i > 0) {
+        EXPECT_NE(t[i].text, t[i - 1].text);  // distinct labels
+      }
     }
   }
   const std::vector<Tick> crank = axis_ticks(0, 720, 9, false);
