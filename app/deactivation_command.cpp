@@ -268,6 +268,10 @@ Pictures fast_pictures(const studies::FastTransientResult& r, const std::string&
     for (std::size_t v = 0; v < r.volume_names.size(); ++v)
       pr.curves.push_back(
           curve(r.volume_names[v], t.crank_angle_deg, scaled(t.volume_pressure_Pa[v], 1e-5)));
+    // The top land and the groove behind the top ring follow the chamber within a line's
+    // width: drawn nested (widest first) so that all three show, as in the cycle's pressures.
+    for (std::size_t k = 0; k < std::min<std::size_t>(3, pr.curves.size()); ++k)
+      pr.curves[k].width_px = 2.0 + 2.5 * static_cast<double>(std::min<std::size_t>(3, pr.curves.size()) - 1 - k);
     out.emplace_back("fast_pressure_" + rpm_text(f.speed_rpm) + ".png",
                      viz::render_line_chart(pr, po));
     viz::LineChart rings =
@@ -417,6 +421,7 @@ Pictures slow_pictures(const studies::SlowTransientResult& r, const std::string&
             "reference angle [deg]", "back flow [mg]");
   std::vector<viz::Curve> zeros;
   for (const auto& sp : r.options.speeds) {
+    const int style = static_cast<int>(net.curves.size());  // the marker takes its line's colour
     const std::string label = number_text(sp.speed_rpm) + " rpm";
     viz::Curve f = curve(label), c = curve(label), b = curve(label);
     viz::LineChart pr =
@@ -445,6 +450,7 @@ Pictures slow_pictures(const studies::SlowTransientResult& r, const std::string&
         zeros.push_back(curve("zero net flow, " + label + ": " +
                                   number_text(std::round(z.angle_deg * 10) / 10) + " deg",
                               {z.angle_deg}, {z.residual_net_kg * kMg}, true));
+        zeros.back().style = style;
       }
     std::sort(periodic.begin(), periodic.end());
     for (const auto& [a, v] : periodic) {
