@@ -89,9 +89,11 @@ int run_areas(const AreasOptions& o) {
   out.commit();
   std::printf("%s: %zu x %zu load cases in %.2f s (%ld contact iterations)\n", c.name.c_str(),
               a.axial_force_N.size(), a.twisting_moment_Nm.size(), seconds, a.contact_iterations);
-  std::printf("side clearance %.4g mm, throat circumference %.6g mm, mean static twist %.4g mrad\n",
-              a.side_clearance_m * 1e3, a.throat_circumference_m * 1e3,
-              a.static_twist_mean_rad * 1e3);
+  std::printf(
+      "side clearance %.4g mm, throat circumference %.6g mm, mean static twist %.4g mrad "
+      "(seated on the lower flank; free ring %.4g mrad)\n",
+      a.side_clearance_m * 1e3, a.throat_circumference_m * 1e3, a.static_twist_mean_rad * 1e3,
+      a.static_twist_free_mean_rad * 1e3);
   if (a.max_penetration_m > mesh::kPenetrationWarningFraction * a.side_clearance_m)
     std::fprintf(stderr,
                  "ringtwist: warning: %s: at the grid's largest loads corners sink %.3g um into "

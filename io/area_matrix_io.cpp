@@ -33,7 +33,15 @@ std::string area_matrices_json(const mesh::AreaMatrices& a, const mesh::RingCase
   j["floating"] = fl;
   j["side_clearance_m"] = a.side_clearance_m;
   j["throat_circumference_m"] = a.throat_circumference_m;
-  j["static_twist_mean_rad"] = a.static_twist_mean_rad;
+  // Seated (the headline figure) and free static twist; NaN (unknown) is written as null.
+  auto number_or_null = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+  };
+  j["static_twist_mean_rad"] = number_or_null(a.static_twist_mean_rad);
+  j["static_twist_free_mean_rad"] = number_or_null(a.static_twist_free_mean_rad);
+  j["static_twist_theta_rad"] = a.static_twist_theta_rad;
+  j["static_twist_rad"] = a.static_twist_rad;
+  j["static_twist_free_rad"] = a.static_twist_free_rad;
   j["contact_iterations"] = a.contact_iterations;
   j["max_penetration_m"] = a.max_penetration_m;
   j["ring"] = {{"name", c.name},
@@ -86,8 +94,28 @@ mesh::AreaMatrices read_area_matrices_json(const std::string& file, AreaMatrixIn
     a.side_clearance_m = need("side_clearance_m").get<double>();
     a.throat_circumference_m = need("throat_circumference_m").get<double>();
     if (j.contains("max_penetration_m")) a.max_penetration_m = j["max_penetration_m"].get<double>();
-    if (j.contains("static_twist_mean_rad"))
-      a.static_twist_mean_rad = j["static_twist_mean_rad"].get<double>();
+    // Files written before the seated state carry only "static_twist_mean_rad", the free
+    // ring's value: read it as the free value and leave the seated one unknown (NaN).
+    auto number = [&](const char* key) {
+      return j[key].is_null() ? std::nan("") : j[key].get<double>();
+    };
+    if (j.contains("static_twist_free_mean_rad")) {
+      a.static_twist_free_mean_rad = number("static_twist_free_mean_rad");
+      if (j.contains("static_twist_mean_rad"))
+        a.static_twist_mean_rad = number("static_twist_mean_rad");
+    } else if (j.contains("static_twist_mean_rad")) {
+      a.static_twist_free_mean_rad = number("static_twist_mean_rad");
+      a.static_twist_mean_rad = std::nan("");
+    }
+    for (auto [key, v] : {std::pair{"static_twist_theta_rad", &a.static_twist_theta_rad},
+                          std::pair{"static_twist_rad", &a.static_twist_rad},
+                          std::pair{"static_twist_free_rad", &a.static_twist_free_rad}})
+      if (j.contains(key)) *v = j[key].get<std::vector<double>>();
+    const std::size_t ns = a.static_twist_theta_rad.size();
+    if (a.static_twist_rad.size() != ns || a.static_twist_free_rad.size() != ns)
+      throw std::runtime_error(file +
+                               ": static_twist_theta_rad, static_twist_rad and "
+                               "static_twist_free_rad must have the same length");
     if (inputs) {
       if (!j.contains("inputs"))
         throw std::runtime_error(file +

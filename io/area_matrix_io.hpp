@@ -3,8 +3,12 @@
 //
 // JSON: {"axial_force_N":[...], "twisting_moment_Nm":[...], "area_above_m2":[[...]],
 //        "area_below_m2":[[...]], "side_clearance_m":..., "throat_circumference_m":...,
-//        "floating":[[...]], "static_twist_mean_rad":..., "ring":{...}, "inputs":{...},
-//        "conventions":"..."}
+//        "floating":[[...]], "static_twist_mean_rad":..., "static_twist_free_mean_rad":...,
+//        "static_twist_theta_rad":[...], "static_twist_rad":[...], "static_twist_free_rad":[...],
+//        "ring":{...}, "inputs":{...}, "conventions":"..."}
+// static_twist_mean_rad is the seated ring's (RingModel::seat); files without
+// static_twist_free_mean_rad (older) carry the free ring's value under static_twist_mean_rad
+// and are read so: free = that value, seated = NaN (written back as null).
 // with area_*[i][j] at force i, moment j. CSV: one row per (F, M).
 #include <map>
 #include <string>

@@ -60,7 +60,19 @@ AreaMatrices compute_area_matrices(const RingCase& c, int threads, const Progres
     out.side_clearance_m = probe.side_clearance();
     const double r_inner_top = probe.inner_radius_m() + probe.section().inner_top.x();
     out.throat_circumference_m = 2.0 * probe.theta_end_rad() * r_inner_top;
-    out.static_twist_mean_rad = probe.mean_twist_rad(probe.inserted());
+  }
+  {
+    // The seated state, then the solver reset: the sweep's bits do not depend on it.
+    first.reset_solver_state();
+    const RingPosition seated = first.seat();
+    first.reset_solver_state();
+    out.static_twist_mean_rad = first.mean_twist_rad(seated);
+    out.static_twist_free_mean_rad = first.mean_twist_rad(first.inserted());
+    for (std::size_t i = 0; i < seated.sections.size(); ++i) {
+      out.static_twist_theta_rad.push_back(seated.sections[i].theta_rad);
+      out.static_twist_rad.push_back(seated.sections[i].twist_rad);
+      out.static_twist_free_rad.push_back(first.inserted().sections[i].twist_rad);
+    }
   }
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, nf);

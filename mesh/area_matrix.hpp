@@ -28,7 +28,14 @@ struct AreaMatrices {
   double max_penetration_m = 0.0;  ///< over the grid
   double side_clearance_m = 0.0;
   double throat_circumference_m = 0.0;  ///< 2 theta_end x inner-corner radius: seated area / d_gr
-  double static_twist_mean_rad = 0.0;   ///< mean twist of the inserted ring
+  /// Static twist of the ring seated on its lower flank (RingModel::seat, docs/model.md), mean
+  /// over the circumference weighted by arc [rad]; NaN when read from a file written before
+  /// the seated state existed (its "static_twist_mean_rad" was the free ring's: see below).
+  double static_twist_mean_rad = 0.0;
+  double static_twist_free_mean_rad = 0.0;  ///< the same of the free (floating) inserted ring
+  /// Per section, theta in [0, theta_end] and the seated and free twists [rad]. Empty when
+  /// read from a file without them.
+  std::vector<double> static_twist_theta_rad, static_twist_rad, static_twist_free_rad;
   long contact_iterations = 0;          ///< total over the sweep (the same for any thread count)
 };
 

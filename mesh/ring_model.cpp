@@ -225,6 +225,60 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
   const fea::Solution ins = run(base_load_, &start);
   inserted_ = extract(ins, 0.0, 0.0);
   last_u_ = ins.displacement;
+  for (const SectionPosition& sp : inserted_.sections)
+    seat_corner_.push_back(sp.gap_outer_bottom_m < sp.gap_inner_bottom_m ? 1 : 3);
+}
+
+RingPosition RingModel::seat(double seating_force_N) {
+  if (!(seating_force_N > 0.0) || !std::isfinite(seating_force_N))
+    throw CaseError("seating_force_N", "must be in (0, inf), got " + number_text(seating_force_N));
+  const fea::Model& m = fe_model();
+  Eigen::VectorXd f = base_load_;
+  std::vector<char> start = inserted_.active;
+  const double te = theta_.back();
+  for (std::size_t i = 0; i < theta_.size(); ++i) {
+    const int k = seat_corner_[i];  // corner order ot, ob, it, ib; nodes_[i][k + 1]
+    const int spring = corner_springs_[i][k];
+    f.segment<3>(6 * nodes_[i][k + 1]) +=
+        seating_force_N * weight_[i] / (2.0 * te) * m.springs()[spring].direction;
+    start[spring] = 1;
+  }
+  const fea::Solution s = run(f, &start);
+  last_u_ = s.displacement;
+  RingPosition p = extract(s, 0.0, 0.0);
+  check_validity(p);
+  return p;
+}
+
+RingPosition RingModel::seat() {
+  // Line stiffness of the corner line: the penalty per unit length over the arc of the corners.
+  double line_stiffness_N_per_m = 0.0;
+  for (std::size_t i = 0; i < theta_.size(); ++i)
+    line_stiffness_N_per_m += fe_model().springs()[corner_springs_[i][seat_corner_[i]]].stiffness_N_per_m;
+  line_stiffness_N_per_m *= 2.0;  // both halves
+  double force = kSeatingSinkFraction * side_clearance() * line_stiffness_N_per_m;
+  RingPosition p;
+  for (int attempt = 0; attempt < kSeatingAttempts; ++attempt, force *= 10.0) {
+    const bool last = attempt + 1 == kSeatingAttempts;
+    try {
+      p = seat(force);
+    } catch (const fea::ContactError&) {
+      // A load that only just closes the line may leave corners whose force hovers at zero
+      // and the active set cycling between them: a larger load settles it.
+      if (last) throw;
+      continue;
+    }
+    int lifted = 0;
+    for (std::size_t i = 0; i < theta_.size(); ++i)
+      lifted += p.active[corner_springs_[i][seat_corner_[i]]] ? 0 : 1;
+    if (lifted == 0) return p;
+    if (last)
+      p.warnings.push_back("seated state: " + std::to_string(lifted) + " of " +
+                           std::to_string(theta_.size()) +
+                           " sections lift off the lower flank under a seating load of " +
+                           number_text(force) + " N");
+  }
+  return p;
 }
 
 RingPosition RingModel::solve(double F, double M, const std::vector<char>* start) {

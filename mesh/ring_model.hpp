@@ -82,6 +82,13 @@ struct RingPosition {
 /// linear, small-rotation beam), solve() refuses the load.
 inline constexpr double kPenetrationWarningFraction = 0.01;
 inline constexpr double kPenetrationLimitFraction = 0.10;
+/// seat()'s first seating load sinks the corner line by this fraction of the side clearance
+/// (8.5 N on the shipped top ring); it grows tenfold per attempt up to 1e-3 of the clearance,
+/// far below what disturbs the areas (kPenetrationWarningFraction). The smallest load that
+/// seats the line is used because where both lower corners touch (a flat section) the load at
+/// one corner tilts the section by about the sinking over the radial width (1e-6 x d_gr / b).
+inline constexpr double kSeatingSinkFraction = 1e-6;
+inline constexpr int kSeatingAttempts = 4;
 
 class RingModel {
  public:
@@ -98,11 +105,26 @@ class RingModel {
   /// not on the start or on earlier solves.
   RingPosition solve(double axial_force_N, double twisting_moment_Nm,
                      const std::vector<char>* start = nullptr);
+  /// The seated state (docs/model.md, "Static twist"): the ring with its tension, pushed onto
+  /// its lower flank by an axial line load of total `seating_force_N` (> 0) acting at each
+  /// section's lower corner that the free ring holds lowest, along that corner's flank normal.
+  /// The load and the flank's reaction meet at the corner, so they put no lever on the section
+  /// (it is not pressed flat); once the whole corner line touches, a larger load only sinks
+  /// the line uniformly by load / penalty and the twist does not change.
+  RingPosition seat(double seating_force_N);
+  /// seat() with the load that sinks the corner line by kSeatingSinkFraction of the side
+  /// clearance, times 10 (kSeatingAttempts in all) while some section's corner still lifts
+  /// off; a line that lifts even then adds a warning naming how many sections lift.
+  RingPosition seat();
   /// Drops the solver's factor (the next solve refactorises from scratch), so that a sequence
   /// of solves repeats bit for bit whatever was solved before it (the area sweep's rows).
   void reset_solver_state();
 
   [[nodiscard]] const RingPosition& inserted() const { return inserted_; }
+  /// Per section: the lower corner that seat() loads, in the corner order outer-top,
+  /// outer-bottom, inner-top, inner-bottom (1: outer-bottom, 3: inner-bottom; its node is
+  /// section_nodes(i)[k + 1]): the one the free inserted ring holds closer to the lower flank.
+  [[nodiscard]] const std::vector<int>& seating_corners() const { return seat_corner_; }
   [[nodiscard]] const RingCase& ring_case() const { return case_; }
   [[nodiscard]] const CrossSection& section() const { return section_; }
   [[nodiscard]] const RingSectionProperties& properties() const { return props_; }
@@ -141,6 +163,7 @@ class RingModel {
   std::vector<std::array<int, 5>> nodes_;
   std::vector<std::array<int, 4>> corner_springs_;  ///< ot, ob, it, ib spring indices
   std::vector<int> liner_springs_;
+  std::vector<int> seat_corner_;  ///< per section: 1 (outer-bottom) or 3 (inner-bottom)
   double R_centroid_ = 0.0, R_inner_ = 0.0, z_bottom_ = 0.0;
   Eigen::VectorXd base_load_, unit_force_load_, unit_moment_load_;
   std::unique_ptr<fea::ChainContactSolver> chain_;  ///< exact ties (default)

@@ -115,7 +115,9 @@ py::dict section_properties(const mesh::RingCase& c) {
 }
 
 // position_json (`ringtwist position --json`) with the sections as arrays.
-py::dict position_dict(const mesh::RingModel& model, const mesh::RingPosition& p) {
+// static_twist_mean_rad: the seated ring's (RingModel::seat), static_twist_free_mean_rad the
+// free inserted ring's, as in areas.json.
+py::dict position_dict(mesh::RingModel& model, const mesh::RingPosition& p) {
   nlohmann::json j = io::position_json(p);
   std::map<std::string, std::vector<double>> columns;
   for (const nlohmann::json& section : j["sections"])
@@ -124,7 +126,9 @@ py::dict position_dict(const mesh::RingModel& model, const mesh::RingPosition& p
   py::dict d = from_json(j);
   for (const auto& [key, values] : columns) d[py::str(key)] = array1(values);
   d["mean_twist_rad"] = model.mean_twist_rad(p);
-  d["static_twist_mean_rad"] = model.mean_twist_rad(model.inserted());
+  model.reset_solver_state();  // the seated state as the area sweep computes it
+  d["static_twist_mean_rad"] = model.mean_twist_rad(model.seat());
+  d["static_twist_free_mean_rad"] = model.mean_twist_rad(model.inserted());
   return d;
 }
 
@@ -278,6 +282,10 @@ PYBIND11_MODULE(_ringtwist, m) {
         d["side_clearance_m"] = a.side_clearance_m;
         d["throat_circumference_m"] = a.throat_circumference_m;
         d["static_twist_mean_rad"] = a.static_twist_mean_rad;
+        d["static_twist_free_mean_rad"] = a.static_twist_free_mean_rad;
+        d["static_twist_theta_rad"] = array1(a.static_twist_theta_rad);
+        d["static_twist_rad"] = array1(a.static_twist_rad);
+        d["static_twist_free_rad"] = array1(a.static_twist_free_rad);
         d["contact_iterations"] = a.contact_iterations;
         return d;
       },
@@ -313,8 +321,24 @@ PYBIND11_MODULE(_ringtwist, m) {
         return position_dict(*model, model->inserted());
       },
       py::arg("case"),
-      "The ring as inserted in its groove under its tension alone (static twist), like "
-      "position() without set loads.");
+      "The ring as inserted in its groove under its tension alone (the free ring's static "
+      "twist), like position() without set loads.");
+
+  m.def(
+      "seated",
+      [](const mesh::RingCase& c) {
+        std::unique_ptr<mesh::RingModel> model;
+        mesh::RingPosition p;
+        {
+          py::gil_scoped_release release;
+          model = std::make_unique<mesh::RingModel>(c);
+          p = model->seat();
+        }
+        return position_dict(*model, p);
+      },
+      py::arg("case"),
+      "The ring seated on its lower flank by a line load at its lowest corner (the seated "
+      "static twist: docs/model.md), as a position() dict.");
 
   // --- engines ------------------------------------------------------------------------------
   py::class_<Engine>(m, "EngineCase", "An engine operating point with its ring pack.")

@@ -80,7 +80,12 @@ void write_area_matrices(ByteWriter& w, const mesh::AreaMatrices& m) {
   }
   w.put(static_cast<long>(m.floating.size()));
   for (const std::vector<char>& row : m.floating) w.put(std::string(row.begin(), row.end()));
-  for (double v : {m.side_clearance_m, m.throat_circumference_m, m.static_twist_mean_rad}) w.put(v);
+  for (double v : {m.side_clearance_m, m.throat_circumference_m, m.static_twist_mean_rad,
+                   m.static_twist_free_mean_rad})
+    w.put(v);
+  w.put(m.static_twist_theta_rad);
+  w.put(m.static_twist_rad);
+  w.put(m.static_twist_free_rad);
   w.put(m.contact_iterations);
 }
 
@@ -97,8 +102,12 @@ mesh::AreaMatrices read_area_matrices(ByteReader& r) {
     const std::string s = r.text();
     row.assign(s.begin(), s.end());
   }
-  for (double* v : {&m.side_clearance_m, &m.throat_circumference_m, &m.static_twist_mean_rad})
+  for (double* v : {&m.side_clearance_m, &m.throat_circumference_m, &m.static_twist_mean_rad,
+                    &m.static_twist_free_mean_rad})
     *v = r.real();
+  m.static_twist_theta_rad = r.reals();
+  m.static_twist_rad = r.reals();
+  m.static_twist_free_rad = r.reals();
   m.contact_iterations = r.integer();
   return m;
 }

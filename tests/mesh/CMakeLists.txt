@@ -6,3 +6,4 @@ ringtwist_test(mesh_numerical_choices_test numerical_choices_test.cpp LIBS ringt
 ringtwist_test(mesh_area_matrix_test area_matrix_test.cpp LIBS ringtwist::mesh)
 ringtwist_test(mesh_model_validity_test model_validity_test.cpp LIBS ringtwist::mesh)
 ringtwist_test(mesh_thin_ring_test thin_ring_test.cpp LIBS ringtwist::mesh)
+ringtwist_test(mesh_seated_twist_test seated_twist_test.cpp LIBS ringtwist::mesh)

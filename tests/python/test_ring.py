@@ -105,8 +105,11 @@ def test_areas_equal_the_cli_bit_for_bit(cases, tmp_path):
     assert a["floating"].dtype == np.bool_
     assert np.array_equal(a["floating"], np.array(j["floating"], dtype=bool))
     assert np.array_equal(a["axial_force_N"], j["axial_force_N"])
-    for key in ("side_clearance_m", "throat_circumference_m", "static_twist_mean_rad"):
+    for key in ("side_clearance_m", "throat_circumference_m", "static_twist_mean_rad",
+                "static_twist_free_mean_rad"):
         assert a[key] == j[key]
+    for key in ("static_twist_theta_rad", "static_twist_rad", "static_twist_free_rad"):
+        assert np.array_equal(a[key], j[key]), key
 
 
 def test_areas_on_a_given_grid(top):
@@ -147,6 +150,18 @@ def test_tension_sweep_static_twist_is_monotonic(second):
     # The same number the area sweep reports.
     grid = ringtwist.areas(second, forces_N=[0.0, 1.0], moments_Nm=[0.0, 0.01])
     assert grid["static_twist_mean_rad"] == ringtwist.inserted(second)["static_twist_mean_rad"]
+    assert grid["static_twist_free_mean_rad"] == \
+        ringtwist.inserted(second)["static_twist_free_mean_rad"]
+
+
+def test_seated_is_the_headline_static_twist(second):
+    s = ringtwist.seated(second)
+    free = ringtwist.inserted(second)
+    assert s["mean_twist_rad"] == s["static_twist_mean_rad"]
+    assert free["mean_twist_rad"] == free["static_twist_free_mean_rad"]
+    # Seated on the lower flank: every section's lowest corner touches.
+    assert min(np.minimum(s["gap_outer_bottom_m"], s["gap_inner_bottom_m"])) <= 0.0
+    assert s["static_twist_mean_rad"] != s["static_twist_free_mean_rad"]
 
 
 def test_solves_release_the_gil(second):
