@@ -25,7 +25,10 @@ SparseMatrix assemble_beam_stiffness(const Model& model) {
 
 Eigen::Matrix<double, 6, 1> spring_kinematic_row(const Spring& s) {
   Eigen::Matrix<double, 6, 1> b;
-  b << s.direction, s.offset_m.cross(s.direction);
+  if (s.rotational)
+    b << Eigen::Vector3d::Zero(), s.direction;
+  else
+    b << s.direction, s.offset_m.cross(s.direction);
   return b;
 }
 

@@ -75,6 +75,8 @@ int Model::add_spring(Spring s) {
     throw ModelError(what + ": direction must be non-zero");
   s.direction /= n;
   if (!all_finite(s.offset_m)) throw ModelError(what + ": offset must be finite");
+  if (s.rotational && s.kind != SpringKind::Linear)
+    throw ModelError(what + ": a rotational spring must be linear");
   if (!std::isfinite(s.stiffness_N_per_m) || s.stiffness_N_per_m <= 0.0)
     throw ModelError(what + ": stiffness must be > 0 N/m, got " +
                      std::to_string(s.stiffness_N_per_m));

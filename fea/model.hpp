@@ -38,6 +38,9 @@ enum class SpringKind {
 /// The displacement of p is u + theta x offset, so one spring couples the node's
 /// translations and rotations. Penetration = direction . (u + theta x offset) - gap; the
 /// force on the structure is -stiffness * penetration * direction while the spring acts.
+///
+/// A rotational spring (`rotational`, Linear only) acts on the node's rotation about
+/// `direction` instead: row [0, direction], stiffness [N m/rad], gap [rad], offset unused.
 struct Spring {
   int node = 0;
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
@@ -45,6 +48,7 @@ struct Spring {
   double stiffness_N_per_m = 0.0;
   double gap_m = 0.0;  ///< initial clearance to the obstacle along direction [m]
   SpringKind kind = SpringKind::Linear;
+  bool rotational = false;
 };
 
 /// Exact rigid link: the slave node's motion follows the master's rigid-body motion,

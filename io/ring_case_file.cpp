@@ -168,6 +168,7 @@ mesh::RingCase read_ring_case_tables(TableReader& root, const toml::table& doc,
   if (auto v = model.optional_number("contact_stiffness_N_per_m2"))
     o.contact_stiffness_N_per_m2 = *v;
   if (auto v = model.optional_bool("installation_bending")) o.installation_bending = *v;
+  if (auto v = model.optional_bool("rolling_contact")) o.rolling_contact = *v;
   if (auto v = model.optional_number("soft_support_force_N")) o.soft_support_force_N = *v;
   model.reject_unknown();
 

@@ -57,6 +57,7 @@ std::vector<std::pair<std::string, std::string>> area_matrix_inputs(const RingCa
           {"model.tie_stiffness_factor", text(o.tie_stiffness_factor)},
           {"model.contact_stiffness_N_per_m2", text(o.contact_stiffness_N_per_m2)},
           {"model.installation_bending", text(o.installation_bending ? 1 : 0)},
+          {"model.rolling_contact", text(o.rolling_contact ? 1 : 0)},
           {"model.soft_support_force_N", text(o.soft_support_force_N)},
           {"model.closed_ring", text(o.closed_ring ? 1 : 0)},
           {"areas.axial_force_N", text(c.axial_force_grid_N)},

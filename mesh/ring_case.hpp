@@ -41,6 +41,10 @@ struct RingModelOptions {
   /// Installation bending of the asymmetric section (static twist, SPEC 3.4). Off: the ring
   /// tension is an outward line load at the centroid, as in the seed.
   bool installation_bending = true;
+  /// Rolling face contact (docs/model.md): on a barrel face the liner reaction acts at the
+  /// profile point nearest the bore for the section's twist, which rolls by rho phi along the
+  /// arc. Off: it acts at the apex whatever the twist (before this option existed).
+  bool rolling_contact = true;
   /// Force that moves a free-floating ring through the whole side clearance against the soft
   /// axial support that defines where a floating ring stays [N].
   double soft_support_force_N = 1.0e-3;

@@ -7,6 +7,7 @@
 
 #include "common/number_text.hpp"
 #include "fea/error.hpp"
+#include "mesh/face_contact.hpp"
 
 namespace ringtwist::mesh {
 
@@ -59,6 +60,44 @@ fea::Solution RingModel::run(const Eigen::VectorXd& load, const std::vector<char
   return chain_ ? chain_->solve(load, start) : reference_->solve(load, start);
 }
 
+fea::Solution RingModel::run_rolling(const Eigen::VectorXd& load, const std::vector<char>* start,
+                                     int& outer) {
+  fea::Solution s = run(load, start);
+  outer = 1;
+  if (!rolling_) return s;
+  // Fixed point on the corrections c_i = k_i (phi_i - clamp(phi_i)): each step solves the
+  // linear model with the last corrections; it contracts by k / (k + the ring's own twist
+  // stiffness) < 1. Converged when no correction moves by more than 1e-9 of the largest
+  // rolling moment at a face end.
+  const int N = static_cast<int>(theta_.size());
+  std::vector<double> c(N, 0.0), next(N, 0.0);
+  double scale = 0.0;
+  for (int i = 0; i < N; ++i)
+    scale = std::max(scale, roll_k_[i] * std::max(std::abs(roll_lo_), std::abs(roll_hi_)));
+  constexpr int kMaxRollingIterations = 500;
+  for (;;) {
+    double change = 0.0;
+    for (int i = 0; i < N; ++i) {
+      const double phi = -s.rotation(nodes_[i][0]).dot(e_t_[i]);
+      const double held = s.contact.active[liner_springs_[i]] ? std::clamp(phi, roll_lo_, roll_hi_) : 0.0;
+      next[i] = roll_k_[i] * (phi - held);
+      change = std::max(change, std::abs(next[i] - c[i]));
+    }
+    if (change <= 1e-9 * scale) return s;
+    if (outer >= kMaxRollingIterations)
+      throw fea::ContactError("rolling face contact: the contact points at the face ends did "
+                              "not settle in " + std::to_string(kMaxRollingIterations) +
+                              " solves (correction still changing by " + number_text(change) +
+                              " N m)");
+    c.swap(next);
+    Eigen::VectorXd f = load;
+    for (int i = 0; i < N; ++i) f.segment<3>(6 * nodes_[i][0] + 3) -= c[i] * e_t_[i];
+    const std::vector<char> active = s.contact.active;
+    s = run(f, &active);
+    ++outer;
+  }
+}
+
 void RingModel::reset_solver_state() {
   if (chain_) chain_->reset();
 }
@@ -67,6 +106,12 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
   validate(c);
   case_ = c;
   section_ = make_cross_section(c.section);
+  face_ = face_contact_profile(c.section, section_);
+  rolling_ = c.model.rolling_contact && face_.radius_m > 0.0 && c.tangential_force_N > 0.0;
+  if (rolling_) {
+    roll_lo_ = (face_.apex.y() - face_.z_max_m) / face_.radius_m;
+    roll_hi_ = (face_.apex.y() - face_.z_min_m) / face_.radius_m;
+  }
   props_ = properties ? *properties
                       : compute_section_properties(section_, c.material.poisson_ratio,
                                                    c.material.density_kg_m3);
@@ -167,6 +212,18 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
     liner.stiffness_N_per_m = kp * Rb * weight_[i];
     liner.gap_m = 0.0;
     liner_springs_.push_back(m.add_spring(liner));
+    if (rolling_) {
+      // Rolling: the liner force N at the rolled point z_a - rho phi has the twisting moment
+      // N (z_a - z_c) - N rho phi; the first part is the liner spring's offset, the second a
+      // rotational stiffness N_0 rho about e_theta with the tension's N_0 = F_t per radian.
+      fea::Spring roll;
+      roll.node = nodes_[i][0];
+      roll.rotational = true;
+      roll.direction = e_t(t);
+      roll.stiffness_N_per_m = c.tangential_force_N * weight_[i] * face_.radius_m;
+      roll_k_.push_back(roll.stiffness_N_per_m);
+      m.add_spring(roll);
+    }
     fea::Spring soft;
     soft.node = nodes_[i][0];
     soft.direction = kEz;
@@ -222,8 +279,10 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
   std::vector<char> start(springs.size(), 0);
   for (std::size_t s = 0; s < springs.size(); ++s)
     start[s] = springs[s].kind == fea::SpringKind::CompressionOnly && springs[s].gap_m <= 0.0;
-  const fea::Solution ins = run(base_load_, &start);
+  int outer = 1;
+  const fea::Solution ins = run_rolling(base_load_, &start, outer);
   inserted_ = extract(ins, 0.0, 0.0);
+  inserted_.rolling_iterations = outer;
   last_u_ = ins.displacement;
   for (const SectionPosition& sp : inserted_.sections)
     seat_corner_.push_back(sp.gap_outer_bottom_m < sp.gap_inner_bottom_m ? 1 : 3);
@@ -243,9 +302,11 @@ RingPosition RingModel::seat(double seating_force_N) {
         seating_force_N * weight_[i] / (2.0 * te) * m.springs()[spring].direction;
     start[spring] = 1;
   }
-  const fea::Solution s = run(f, &start);
+  int outer = 1;
+  const fea::Solution s = run_rolling(f, &start, outer);
   last_u_ = s.displacement;
   RingPosition p = extract(s, 0.0, 0.0);
+  p.rolling_iterations = outer;
   check_validity(p);
   return p;
 }
@@ -285,9 +346,11 @@ RingPosition RingModel::solve(double F, double M, const std::vector<char>* start
   if (!std::isfinite(F) || !std::isfinite(M))
     throw CaseError("load", "axial force and twisting moment must be finite");
   const Eigen::VectorXd f = base_load_ + F * unit_force_load_ + M * unit_moment_load_;
-  const fea::Solution s = run(f, start ? start : &inserted_.active);
+  int outer = 1;
+  const fea::Solution s = run_rolling(f, start ? start : &inserted_.active, outer);
   last_u_ = s.displacement;
   RingPosition p = extract(s, F, M);
+  p.rolling_iterations = outer;
   check_validity(p);
   return p;
 }
@@ -350,6 +413,8 @@ RingPosition RingModel::extract(const fea::Solution& s, double F, double M) cons
     sp.gap_inner_top_m = gap[2];
     sp.gap_inner_bottom_m = gap[3];
     sp.liner_force_N = s.spring_force_N[liner_springs_[i]];
+    sp.liner_contact_z_m =
+        (rolling_ ? face_contact_point(face_, sp.twist_rad) : section_.liner_contact).y();
     // Throat per radian: the smaller of r x gap at the two corners of the flank (SPEC 3.6).
     auto throat = [&](int outer, int inner) {
       return std::min(radius[outer] * std::max(gap[outer], 0.0),

@@ -40,6 +40,7 @@
 #include "fea/chain_contact_solver.hpp"
 #include "fea/static_solver.hpp"
 #include "mesh/cross_section.hpp"
+#include "mesh/face_contact.hpp"
 #include "mesh/ring_case.hpp"
 #include "mesh/ring_section_properties.hpp"
 
@@ -57,6 +58,9 @@ struct SectionPosition {
   double gap_outer_bottom_m = 0.0;
   double gap_inner_bottom_m = 0.0;
   double liner_force_N = 0.0;  ///< radial contact force on the bore carried by this section
+  /// Section z of the face point that touches the bore [m]: the barrel's rolled contact point
+  /// (face_contact_point at this twist) with rolling contact, else the fixed contact point.
+  double liner_contact_z_m = 0.0;
 };
 
 struct RingPosition {
@@ -66,6 +70,9 @@ struct RingPosition {
   double area_above_m2 = 0.0;  ///< gas-flow area over the upper flank, whole ring (SPEC 3.6)
   double area_below_m2 = 0.0;  ///< gas-flow area under the lower flank, whole ring
   int contact_iterations = 0;
+  /// Solves of the rolling contact's outer loop (1 unless a barrel contact reached a face
+  /// edge or left the bore; RingModel::run_rolling).
+  int rolling_iterations = 1;
   int flank_contacts = 0;  ///< corner springs in contact
   bool floating = false;   ///< no corner touches a flank
   double max_penetration_m = 0.0;
@@ -128,6 +135,9 @@ class RingModel {
   [[nodiscard]] const RingCase& ring_case() const { return case_; }
   [[nodiscard]] const CrossSection& section() const { return section_; }
   [[nodiscard]] const RingSectionProperties& properties() const { return props_; }
+  [[nodiscard]] const FaceContactProfile& face_contact() const { return face_; }
+  /// Whether the liner contact rolls (rolling_contact on, a barrel face, F_t > 0).
+  [[nodiscard]] bool rolling() const { return rolling_; }
   [[nodiscard]] const std::vector<double>& theta() const { return theta_; }
   [[nodiscard]] const std::vector<double>& weights() const { return weight_; }
   [[nodiscard]] double theta_end_rad() const { return theta_.back(); }
@@ -152,6 +162,11 @@ class RingModel {
   /// Throws CaseError beyond the model's validity; adds warnings near its edge.
   void check_validity(RingPosition& p) const;
   fea::Solution run(const Eigen::VectorXd& load, const std::vector<char>* start);
+  /// run() with the rolling contact's outer loop (docs/model.md): sections whose contact
+  /// would roll past the arc's end, or whose liner contact is open, get a correcting moment
+  /// k (phi - clamp(phi)) (k phi where the liner is open) until the corrections settle.
+  fea::Solution run_rolling(const Eigen::VectorXd& load, const std::vector<char>* start,
+                            int& outer);
   void build(const RingCase& c, const RingSectionProperties* properties);
 
   RingCase case_;
@@ -163,7 +178,11 @@ class RingModel {
   std::vector<std::array<int, 5>> nodes_;
   std::vector<std::array<int, 4>> corner_springs_;  ///< ot, ob, it, ib spring indices
   std::vector<int> liner_springs_;
-  std::vector<int> seat_corner_;  ///< per section: 1 (outer-bottom) or 3 (inner-bottom)
+  std::vector<int> seat_corner_;
+  FaceContactProfile face_;
+  bool rolling_ = false;
+  std::vector<double> roll_k_;            ///< per section: rolling stiffness N_0 rho [N m/rad]
+  double roll_lo_ = 0.0, roll_hi_ = 0.0;  ///< twists at which the contact reaches the face ends  ///< per section: 1 (outer-bottom) or 3 (inner-bottom)
   double R_centroid_ = 0.0, R_inner_ = 0.0, z_bottom_ = 0.0;
   Eigen::VectorXd base_load_, unit_force_load_, unit_moment_load_;
   std::unique_ptr<fea::ChainContactSolver> chain_;  ///< exact ties (default)

@@ -3,6 +3,7 @@
 
 #include "fea/assembly.hpp"
 #include "fea/error.hpp"
+#include "fea/chain_contact_solver.hpp"
 #include "fea/static_solver.hpp"
 #include "test_frames.hpp"
 
@@ -161,6 +162,43 @@ TEST(Contact, LoadThatLiftsTheModelOffItsSupportsIsAMechanism) {
     EXPECT_NE(std::string(e.what()).find("translation along (0, 1, 0)"), std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace ringtwist::fea
+
+namespace ringtwist::fea {
+namespace {
+
+// A rotational spring (Spring::rotational) at the tip of a cantilever under a torque T about
+// its axis, in parallel with the beam's torsion: theta = T / (G J / L + k), for
+// StaticSolver and the chain solver; its reported force is the moment k theta.
+TEST(Contact, RotationalSpringCarriesItsShareOfATorque) {
+  const double T = 20.0;
+  const SectionProperties sec = test::test_section();
+  const double GJ_L = test::steel().shear_modulus_Pa() * sec.J_m4 / kL;
+  const double k = 2.0 * GJ_L;
+  Model m;
+  m.add_node({0, 0, 0});
+  m.add_node({kL, 0, 0});
+  m.add_beam(0, 1, sec, test::steel(), {0, 1, 0});
+  m.clamp(0);
+  m.add_load(1, {0, 0, 0}, {T, 0, 0});
+  Spring s;
+  s.node = 1;
+  s.rotational = true;
+  s.direction = {-1, 0, 0};  // the sign of the axis does not matter
+  s.stiffness_N_per_m = k;
+  m.add_spring(s);
+  const double theta = T / (GJ_L + k);
+  const Solution a = StaticSolver(m).solve();
+  EXPECT_NEAR(a.rotation(1).x(), theta, 1e-12 * theta);
+  EXPECT_NEAR(a.spring_force_N[0], -k * theta, 1e-9 * k * theta);
+  const Solution b = ChainContactSolver(m).solve();
+  EXPECT_NEAR(b.rotation(1).x(), theta, 1e-12 * theta);
+  Spring bad = s;
+  bad.kind = SpringKind::CompressionOnly;
+  EXPECT_THROW(m.add_spring(bad), ModelError);
 }
 
 }  // namespace

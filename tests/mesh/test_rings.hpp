@@ -60,7 +60,10 @@ inline void set_shipped_grid(mesh::RingCase& c) {
 
 /// Puts the barrel apex (the liner contact point) at the centroid height, so that the ring
 /// tension has no lever arm. The apex shifts the centroid slightly: iterate to a fixed point.
+/// The contact is held at the apex (no rolling: the barrel's rolling would resist the twist,
+/// rolling_contact_test.cpp), so that the liner does not resist the twist: beam theory alone.
 inline void put_liner_contact_at_centroid_height(mesh::RingCase& c) {
+  c.model.rolling_contact = false;
   c.section.face.shape = mesh::FaceShape::Barrel;
   for (int k = 0; k < 8; ++k)
     c.section.face.barrel_apex_height_m =

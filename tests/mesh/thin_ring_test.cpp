@@ -40,8 +40,14 @@ TEST(ThinRing, SeatsOnEitherFlankAndFloatsInTheMiddle) {
   // Unloaded and untwisted (symmetric section) it floats in the middle of the groove.
   EXPECT_NEAR(a.area_above_m2[1][0] / full, 0.5, 1e-3);
   EXPECT_NEAR(a.area_below_m2[1][0] / full, 0.5, 1e-3);
-  // A thin ring twists easily: a 0.01 N m moment moves area from one flank to the other.
-  EXPECT_GT(a.area_below_m2[1][1] - a.area_above_m2[1][1], 0.1 * full);
+  // A thin ring twists easily: a 0.01 N m moment moves area from one flank to the other. Its
+  // barrel (8 um drop over 0.5 mm: rho = 3.9 mm) rolls on the liner and resists the twist with
+  // F_t rho = 0.05 N m per radian, against the free ring's own 0.077: it moves 1.6 % of the full
+  // area, with the contact held at the apex more than 10 %.
+  EXPECT_GT(a.area_below_m2[1][1] - a.area_above_m2[1][1], 0.01 * full);
+  c.model.rolling_contact = false;
+  const AreaMatrices fixed = compute_area_matrices(c, 2);
+  EXPECT_GT(fixed.area_below_m2[1][1] - fixed.area_above_m2[1][1], 0.1 * full);
 }
 
 // The shipped second ring thinned to the seed's test-2 bound (0.5 mm in its 1.54 mm groove) on
