@@ -115,6 +115,10 @@ int run_position(const PositionOptions& o) {
       "area above %.6e m^2, area below %.6e m^2, %d contact iterations, %d corner contacts%s\n",
       p.area_above_m2, p.area_below_m2, p.contact_iterations, p.flank_contacts,
       p.floating ? " (floating: the ring stays at its inserted position)" : "");
+  std::printf(
+      "contact forces (whole ring): upper flank %.6g N, lower flank %.6g N, liner %.6g N, soft "
+      "support %.3g N\n",
+      p.upper_flank_force_N, p.lower_flank_force_N, p.liner_force_N, p.soft_support_force_N);
   for (const std::string& w : p.warnings)
     std::fprintf(stderr, "ringtwist: warning: %s: %s\n", o.case_file.c_str(), w.c_str());
   std::printf("%10s %12s %14s %14s %16s %16s %18s %18s\n", "theta_rad", "twist_rad",

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "fea/assembly.hpp"
+#include "common/number_text.hpp"
 #include "fea/error.hpp"
 
 namespace ringtwist::fea {
@@ -16,6 +17,10 @@ namespace {
 // Relative residual ||K u - f|| / ||f|| above which a solve is reported as ill-conditioned
 // (as StaticSolver).
 constexpr double kResidualTolerance = 1e-6;
+// Iterative refinement while the relative residual exceeds this (the shipped rings' solves
+// are at 1e-13-1e-11: they are not refined).
+constexpr double kRefineAbove = 1e-10;
+constexpr int kFinalRefineSteps = 3, kStepRefineSteps = 2;
 // Changes within this many blocks count as one moving front, solved in a window reaching this
 // many blocks beyond them (measured on the shipped rings: tests/fea, bench/mesh_bench).
 constexpr int kWindowSpan = 16;
@@ -202,17 +207,28 @@ Solution ChainContactSolver::solve() {
 Solution ChainContactSolver::solve(const Eigen::VectorXd& full_load,
                                    const std::vector<char>* initial_active) {
   try {
-    return iterate(full_load, initial_active, true);
+    return iterate(full_load, initial_active, true, false);
   } catch (const ContactError&) {
     // Windows can wander without ever repeating a set (a 0.5 mm ring in a 1.54 mm groove, whose
     // contact fronts span many sections, took more than the budget): the same solve again with
-    // whole-chain steps only, StaticSolver's iteration. A mechanism throws again.
-    return iterate(full_load, initial_active, false);
+    // whole-chain steps only, StaticSolver's iteration.
+  } catch (const MechanismError&) {
+    // Dropping springs whose pull is round-off can float the model (a ring with a tension of
+    // 1e-4 N losing its last liner contacts): tried again with refined steps below.
   }
+  try {
+    return iterate(full_load, initial_active, false, false);
+  } catch (const ContactError&) {
+  } catch (const MechanismError&) {
+  }
+  // Ill-conditioned sets (loads near the soft support's force): every step refined, so that
+  // the contact decisions are not round-off. A true mechanism or cycle throws again.
+  return iterate(full_load, initial_active, false, true);
 }
 
 Solution ChainContactSolver::iterate(const Eigen::VectorXd& full_load,
-                                     const std::vector<char>* initial_active, bool use_windows) {
+                                     const std::vector<char>* initial_active, bool use_windows,
+                                     bool refine_steps) {
   if (full_load.size() != dofs_.full_size())
     throw ModelError("load vector has " + std::to_string(full_load.size()) + " entries, expected " +
                      std::to_string(dofs_.full_size()));
@@ -250,12 +266,17 @@ Solution ChainContactSolver::iterate(const Eigen::VectorXd& full_load,
   for (int s : compression_only_)
     if (active[s]) hash ^= set_keys_[s];
   std::vector<std::pair<std::uint64_t, std::vector<char>>> visited;
-  bool one_at_a_time = false, windows = use_windows;
+  // After a first repeated set: one change per step, the largest violation; after a second:
+  // one change per step, the spring of least index violating (Murty's least-index rule, finite
+  // for the positive definite matrix of penalty contact on a model that is no mechanism with
+  // every compression-only spring open, where the largest-violation rule may cycle).
+  bool one_at_a_time = false, least_index = false, windows = use_windows;
   std::vector<int> flips;
   const int nb = factor_.blocks();
   int lo = 0, hi = nb - 1;  // blocks solved and checked: a window, or the whole chain
   for (int it = 1; it <= options_.max_iterations; ++it) {
     solve_blocks(active, false, blocks_factored, lo, hi);
+    if (refine_steps) refined_residual(kStepRefineSteps, false);
     report.iterations = it;
     const bool whole = lo == 0 && hi == nb - 1;
     if (!whole) ++report.window_iterations;
@@ -288,7 +309,11 @@ Solution ChainContactSolver::iterate(const Eigen::VectorXd& full_load,
       break;
     }
     visited.emplace_back(hash, active);
-    if (one_at_a_time) {
+    if (least_index) {
+      const int s = *std::min_element(flips.begin(), flips.end());
+      flips.assign(1, s);
+      drops = active[s] != 0;
+    } else if (one_at_a_time) {
       flips.assign(1, worst);
       drops = active[worst] != 0;
     }
@@ -344,13 +369,18 @@ Solution ChainContactSolver::iterate(const Eigen::VectorXd& full_load,
       visited.clear();
     } else if (repeated) {
       report.cycling_detected = true;
-      if (one_at_a_time)
+      if (one_at_a_time && !least_index) {
+        least_index = true;
+        visited.clear();
+      } else if (least_index)
         throw ContactError("contact iteration is cycling between active sets after " +
                            std::to_string(it) + " iterations " +
                            count_text(active, compression_only_) + "; largest violation " +
-                           std::to_string(worst_v) + " m at spring " + std::to_string(worst));
-      one_at_a_time = true;
-      visited.clear();
+                           number_text(worst_v) + " m at spring " + std::to_string(worst));
+      if (!one_at_a_time) {
+        one_at_a_time = true;
+        visited.clear();
+      }
     }
     // A contact front moving a block or two per step: the next step solves and checks only a
     // window around it (exact there: the factor condenses the rest of the chain onto it).
@@ -379,8 +409,48 @@ Solution ChainContactSolver::iterate(const Eigen::VectorXd& full_load,
   return finish(active, std::move(report));
 }
 
+double ChainContactSolver::refined_residual(int max_steps, bool canonical) {
+  const int nb = factor_.blocks();
+  std::vector<Vector6> kx, r(nb), dx(nb, Vector6::Zero());
+  for (int step = 0;; ++step) {
+    factor_.multiply(x_, kx);
+    // Backward error: the residual over ||r|| + |||K| |x|||, the size of the terms that
+    // cancel in K x (a floating ring's K x is the small difference of penalty-sized terms, whose
+    // round-off no solve can beat: its residual over ||r|| alone stays at 1e-6 with 700
+    // sections, refined or not).
+    double rn = 0.0, fn = 0.0, an = 0.0;
+    for (int b = 0; b < nb; ++b) {
+      r[b] = factor_.rhs(b);
+      fn += r[b].squaredNorm();
+      kx[b] = r[b] - kx[b];
+      rn += kx[b].squaredNorm();
+      Vector6 a = factor_.diagonal(b).cwiseAbs() * x_[b].cwiseAbs();
+      if (b > 0) a.noalias() += factor_.off_diagonal(b - 1).transpose().cwiseAbs() * x_[b - 1].cwiseAbs();
+      if (b + 1 < nb) a.noalias() += factor_.off_diagonal(b).cwiseAbs() * x_[b + 1].cwiseAbs();
+      an += a.squaredNorm();
+    }
+    const double scale = std::sqrt(fn) + std::sqrt(an);
+    const double rel = scale > 0.0 ? std::sqrt(rn) / scale : 0.0;
+    if (rel <= kRefineAbove || step == max_steps) return rel;
+    for (int b = 0; b < nb; ++b) factor_.set_rhs(b, kx[b]);
+    long unused = 0;
+    const BlockChainFactor::Status st = factor_.solve(dx, canonical, &unused);
+    for (int b = 0; b < nb; ++b) factor_.set_rhs(b, r[b]);
+    if (!st.positive_definite) return rel;  // the factor was positive definite a moment ago
+    for (int b = 0; b < nb; ++b) x_[b] += dx[b];
+  }
+}
+
 Solution ChainContactSolver::finish(const std::vector<char>& active, ContactReport report) {
   const std::size_t ns = springs_.size();
+  // Residual check (after refinement): catches ill-conditioning that passed the
+  // factorisation.
+  const double residual = refined_residual(kFinalRefineSteps, true);
+  if (residual > kResidualTolerance)
+    throw SolverError("solution residual " + std::to_string(residual) +
+                      " (relative) exceeds " + std::to_string(kResidualTolerance) +
+                      " after iterative refinement: the system is ill-conditioned " +
+                      count_text(active, compression_only_));
   std::vector<double> p;
   penetrations(p);
   // u = T u_reduced + u0 (DofMap), node by node: masters hold their unknowns or prescribed
@@ -413,20 +483,6 @@ Solution ChainContactSolver::finish(const std::vector<char>& active, ContactRepo
       report.max_inactive_penetration_m = std::max(report.max_inactive_penetration_m, p[s]);
     }
   }
-  // Residual check: catches ill-conditioning that passed the factorisation.
-  std::vector<Vector6> kx;
-  factor_.multiply(x_, kx);
-  double rn = 0.0, fn = 0.0;
-  for (int b = 0; b < factor_.blocks(); ++b) {
-    rn += (kx[b] - factor_.rhs(b)).squaredNorm();
-    fn += factor_.rhs(b).squaredNorm();
-  }
-  rn = std::sqrt(rn);
-  fn = std::sqrt(fn);
-  if (fn > 0.0 && rn > kResidualTolerance * fn)
-    throw SolverError("solution residual " + std::to_string(rn / fn) + " (relative) exceeds " +
-                      std::to_string(kResidualTolerance) + ": the system is ill-conditioned " +
-                      count_text(active, compression_only_));
   report.active = active;
   last_active_ = active;
   sol.contact = std::move(report);

@@ -14,12 +14,24 @@
 // by more than the tolerance and drop every active spring that pulls by more; repeat until no
 // spring changes. A repeated set switches to one change per step (the largest violation); a
 // second repetition or the iteration cap throws ContactError (after a second try without
-// windows, below). Mechanisms are checked before
+// windows, below; and a third with every step's solution refined, below). Mechanisms are
+// checked before
 // a set that drops springs is solved (RigidBodyCheck), with StaticSolver's messages.
 //
 // The converged solution is solved again at the canonical twist (the last block) unless the
 // last solve already was, so that the displacement is a function of the load and the final
 // contact set only: the same bits whatever set the iteration started from.
+//
+// Conditioning: a ring held only by the soft axial support (1 mN over the clearance) against
+// 1e12 N/m^2 penalties has a condition number of 1e10-1e12, growing with the number of
+// sections; a solve's relative residual then reaches 1e-7-1e-5 (535 sections and more), and
+// at loads near the soft support's force the contact decisions fall within round-off and
+// cycle or drop the last liner contacts (a false mechanism). The final solution is refined
+// (iterative refinement, up to 3 steps, while the backward error exceeds 1e-10) and the
+// residual check is on the backward error, the residual over ||r|| + || |K| |x| ||: a
+// floating ring's K x is the small difference of penalty-sized terms whose round-off no solve
+// removes (its residual over ||r|| alone is 1e-6 with 700 sections); an iteration that cycles or meets a mechanism after dropping springs is done again
+// with whole-chain steps whose every solution is refined (tests/fea, tests/mesh).
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <cstdint>
@@ -84,8 +96,12 @@ class ChainContactSolver {
   /// The active-set iteration from the start set; `use_windows`: steps on a window around a
   /// moving contact front (else every step solves and checks the whole chain).
   Solution iterate(const Eigen::VectorXd& full_load, const std::vector<char>* initial_active,
-                   bool use_windows);
+                   bool use_windows, bool refine_steps);
   Solution finish(const std::vector<char>& active, ContactReport report);
+  /// The backward error ||K x - r|| / (||r|| + || |K| |x| ||) of the whole chain's x_, after up to
+  /// `max_steps` steps of iterative refinement (x += K^-1 (r - K x) with the same factor)
+  /// while it exceeds kRefineAbove (chain_contact_solver.cpp).
+  double refined_residual(int max_steps, bool canonical);
 
   Model model_;
   ContactOptions options_;

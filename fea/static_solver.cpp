@@ -6,6 +6,7 @@
 #include <string>
 
 #include "fea/assembly.hpp"
+#include "common/number_text.hpp"
 #include "fea/error.hpp"
 
 namespace ringtwist::fea {
@@ -289,7 +290,7 @@ Solution StaticSolver::solve(const Eigen::VectorXd& full_load,
         throw ContactError("contact iteration is cycling between active sets after " +
                            std::to_string(it) + " iterations " +
                            count_text(active, compression_only_) + "; largest violation " +
-                           std::to_string(worst_v) + " m at spring " + std::to_string(worst));
+                           number_text(worst_v) + " m at spring " + std::to_string(worst));
       one_at_a_time = true;
       visited.clear();
     }

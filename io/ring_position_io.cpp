@@ -12,6 +12,11 @@ nlohmann::json position_json(const mesh::RingPosition& p) {
   j["flank_contacts"] = p.flank_contacts;
   j["floating"] = p.floating;
   j["max_penetration_m"] = p.max_penetration_m;
+  j["upper_flank_force_N"] = p.upper_flank_force_N;
+  j["lower_flank_force_N"] = p.lower_flank_force_N;
+  j["liner_force_N"] = p.liner_force_N;
+  j["soft_support_force_N"] = p.soft_support_force_N;
+  j["rolling_iterations"] = p.rolling_iterations;
   j["warnings"] = p.warnings;
   nlohmann::json s = nlohmann::json::array();
   for (const mesh::SectionPosition& x : p.sections)
@@ -23,7 +28,12 @@ nlohmann::json position_json(const mesh::RingPosition& p) {
                  {"gap_inner_top_m", x.gap_inner_top_m},
                  {"gap_outer_bottom_m", x.gap_outer_bottom_m},
                  {"gap_inner_bottom_m", x.gap_inner_bottom_m},
-                 {"liner_force_N", x.liner_force_N}});
+                 {"liner_force_N", x.liner_force_N},
+                 {"liner_contact_z_m", x.liner_contact_z_m},
+                 {"force_outer_top_N", x.force_outer_top_N},
+                 {"force_inner_top_N", x.force_inner_top_N},
+                 {"force_outer_bottom_N", x.force_outer_bottom_N},
+                 {"force_inner_bottom_N", x.force_inner_bottom_N}});
   j["sections"] = s;
   j["conventions"] = kSignNote;
   return j;

@@ -228,7 +228,18 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
     soft.node = nodes_[i][0];
     soft.direction = kEz;
     soft.stiffness_N_per_m = o.soft_support_force_N / d_gr * weight_[i] / (2.0 * theta_.back());
-    m.add_spring(soft);
+    soft_springs_.push_back(m.add_spring(soft));
+  }
+  // The radial translation along the plane of symmetry (x) is held by the liner alone: a soft
+  // radial support at theta = 0, the axial one's stiffness for the whole ring, keeps the model
+  // free of mechanisms when a ring of tiny tension leaves the bore (its force at insertion:
+  // the penalty's sinking, 1e-10 m, times 33 N/m on the shipped rings: 3e-9 N).
+  {
+    fea::Spring radial;
+    radial.node = nodes_[0][0];
+    radial.direction = e_r(0.0);
+    radial.stiffness_N_per_m = o.soft_support_force_N / d_gr;
+    m.add_spring(radial);
   }
 
   // Loads.
@@ -413,6 +424,15 @@ RingPosition RingModel::extract(const fea::Solution& s, double F, double M) cons
     sp.gap_inner_top_m = gap[2];
     sp.gap_inner_bottom_m = gap[3];
     sp.liner_force_N = s.spring_force_N[liner_springs_[i]];
+    double* forces[4] = {&sp.force_outer_top_N, &sp.force_outer_bottom_N, &sp.force_inner_top_N,
+                         &sp.force_inner_bottom_N};
+    for (int k = 0; k < 4; ++k) {
+      const int spring = corner_springs_[i][k];
+      *forces[k] = s.contact.active[spring] ? s.spring_force_N[spring] : 0.0;
+      (k == 0 || k == 2 ? p.upper_flank_force_N : p.lower_flank_force_N) += 2.0 * *forces[k];
+    }
+    p.liner_force_N += 2.0 * (s.contact.active[liner_springs_[i]] ? sp.liner_force_N : 0.0);
+    p.soft_support_force_N += 2.0 * s.spring_force_N[soft_springs_[i]];
     sp.liner_contact_z_m =
         (rolling_ ? face_contact_point(face_, sp.twist_rad) : section_.liner_contact).y();
     // Throat per radian: the smaller of r x gap at the two corners of the flank (SPEC 3.6).

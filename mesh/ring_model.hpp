@@ -58,6 +58,10 @@ struct SectionPosition {
   double gap_outer_bottom_m = 0.0;
   double gap_inner_bottom_m = 0.0;
   double liner_force_N = 0.0;  ///< radial contact force on the bore carried by this section
+  /// Flank contact force at each corner, along the flank's normal, pressing the flank (>= 0;
+  /// 0 where the corner is open) [N]: this section's share (its arc) of the half ring.
+  double force_outer_top_N = 0.0, force_inner_top_N = 0.0;
+  double force_outer_bottom_N = 0.0, force_inner_bottom_N = 0.0;
   /// Section z of the face point that touches the bore [m]: the barrel's rolled contact point
   /// (face_contact_point at this twist) with rolling contact, else the fixed contact point.
   double liner_contact_z_m = 0.0;
@@ -69,6 +73,12 @@ struct RingPosition {
   std::vector<SectionPosition> sections;
   double area_above_m2 = 0.0;  ///< gas-flow area over the upper flank, whole ring (SPEC 3.6)
   double area_below_m2 = 0.0;  ///< gas-flow area under the lower flank, whole ring
+  /// Contact forces, whole ring (both halves) [N]: on the upper and lower flank (normal to
+  /// it), on the bore (radial), and the soft axial support's (positive: it pushes the ring
+  /// down, i.e. the ring sits above its inserted height). For untilted flanks
+  /// F = upper - lower + soft support.
+  double upper_flank_force_N = 0.0, lower_flank_force_N = 0.0, liner_force_N = 0.0;
+  double soft_support_force_N = 0.0;
   int contact_iterations = 0;
   /// Solves of the rolling contact's outer loop (1 unless a barrel contact reached a face
   /// edge or left the bore; RingModel::run_rolling).
@@ -178,6 +188,7 @@ class RingModel {
   std::vector<std::array<int, 5>> nodes_;
   std::vector<std::array<int, 4>> corner_springs_;  ///< ot, ob, it, ib spring indices
   std::vector<int> liner_springs_;
+  std::vector<int> soft_springs_;
   std::vector<int> seat_corner_;
   FaceContactProfile face_;
   bool rolling_ = false;

@@ -79,8 +79,23 @@ TEST(RingCli, PositionPrintsAndWritesTheRingPosition) {
   EXPECT_EQ(j["sections"].size(), 181u);
   for (const char* k :
        {"theta_rad", "twist_rad", "centroid_dr_m", "centroid_dz_m", "gap_outer_top_m",
-        "gap_inner_top_m", "gap_outer_bottom_m", "gap_inner_bottom_m"})
+        "gap_inner_top_m", "gap_outer_bottom_m", "gap_inner_bottom_m", "liner_force_N",
+        "liner_contact_z_m", "force_outer_top_N", "force_inner_top_N", "force_outer_bottom_N",
+        "force_inner_bottom_N"})
     EXPECT_TRUE(j["sections"][0].contains(k)) << k;
+  // The totals per flank are the sections' forces summed over both halves of the ring; F =
+  // 10.47 N up presses the ring onto its upper flank.
+  double upper = 0.0, lower = 0.0, liner = 0.0;
+  for (const nlohmann::json& s : j["sections"]) {
+    upper += 2 * (s["force_outer_top_N"].get<double>() + s["force_inner_top_N"].get<double>());
+    lower += 2 * (s["force_outer_bottom_N"].get<double>() + s["force_inner_bottom_N"].get<double>());
+    liner += 2 * s["liner_force_N"].get<double>();
+  }
+  EXPECT_NEAR(j["upper_flank_force_N"].get<double>(), upper, 1e-9 * upper);
+  EXPECT_NEAR(j["lower_flank_force_N"].get<double>(), lower, 1e-9 * (lower + upper));
+  EXPECT_NEAR(j["liner_force_N"].get<double>(), liner, 1e-9 * liner);
+  EXPECT_GT(upper, 0.0);
+  EXPECT_NE(r.output.find("upper flank"), std::string::npos);
   EXPECT_GT(j["contact_iterations"].get<int>(), 0);
   EXPECT_GT(j["area_below_m2"].get<double>(), 0.0);
   fs::remove_all(out);

@@ -8,3 +8,4 @@ ringtwist_test(mesh_model_validity_test model_validity_test.cpp LIBS ringtwist::
 ringtwist_test(mesh_thin_ring_test thin_ring_test.cpp LIBS ringtwist::mesh)
 ringtwist_test(mesh_seated_twist_test seated_twist_test.cpp LIBS ringtwist::mesh)
 ringtwist_test(mesh_rolling_contact_test rolling_contact_test.cpp LIBS ringtwist::mesh)
+ringtwist_test(mesh_robustness_test robustness_test.cpp LIBS ringtwist::mesh)

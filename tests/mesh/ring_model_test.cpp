@@ -156,3 +156,38 @@ TEST(RingModel, RingTensionIsCarriedByTheLinerInBothTensionModels) {
 
 }  // namespace
 }  // namespace ringtwist::mesh
+
+namespace ringtwist::mesh {
+namespace {
+
+// Contact forces (position --json): the set axial force is carried by the flanks and the soft
+// support, F = upper - lower + soft (flank normals axial), to the solve's round-off, and the
+// liner carries the tension, F_t per radian (2 theta_end F_t for the ring; uniform within 2 %
+// with the installation bending, whose equivalent end moments do not sum to a radial force
+// exactly). Each flank total is the sum of its sections' corner forces over both halves.
+TEST(RingModel, ContactForcesBalanceTheLoads) {
+  for (const RingCase& c : {test::top_ring(), test::second_ring()}) {
+    RingModel m(c);
+    for (auto [F, M] : {std::pair{200.0, 0.05}, std::pair{-80.0, -0.2}, std::pair{5.0, 0.6}}) {
+      const RingPosition p = m.solve(F, M);
+      EXPECT_NEAR(p.upper_flank_force_N - p.lower_flank_force_N + p.soft_support_force_N, F,
+                  1e-6 * std::abs(F))
+          << c.name << " " << F << " " << M;
+      double upper = 0.0, lower = 0.0;
+      for (const SectionPosition& s : p.sections) {
+        upper += 2 * (s.force_outer_top_N + s.force_inner_top_N);
+        lower += 2 * (s.force_outer_bottom_N + s.force_inner_bottom_N);
+        EXPECT_GE(std::min({s.force_outer_top_N, s.force_inner_top_N, s.force_outer_bottom_N,
+                            s.force_inner_bottom_N}),
+                  0.0);
+      }
+      EXPECT_NEAR(upper, p.upper_flank_force_N, 1e-9 * (upper + lower));
+      EXPECT_NEAR(lower, p.lower_flank_force_N, 1e-9 * (upper + lower));
+      const double tension = 2 * m.theta_end_rad() * c.tangential_force_N;
+      EXPECT_NEAR(p.liner_force_N, tension, 0.02 * tension) << c.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ringtwist::mesh
