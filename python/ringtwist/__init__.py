@@ -36,9 +36,10 @@ _gl_taken = (any(name.startswith(("libGLEW.so", "libvtkRenderingOpenGL2"))
 from . import _ringtwist  # noqa: E402
 from . import _keywords  # noqa: E402
 from ._ringtwist import (  # noqa: E402,F401
-    EngineCase, InputError, RingCase, SolveError, areas, inserted, position, verify)
+    EngineCase, InputError, RingCase, SolveError, areas, inserted, position, seated, verify)
 
 __all__ = ["RingCase", "EngineCase", "InputError", "SolveError", "areas", "position", "inserted",
+           "seated",
            "cycle", "map", "verify", "render_groove", "render_ring_3d", "CycleResult"]
 
 

@@ -37,6 +37,7 @@ FIELDS = {
     "tie_stiffness_factor": ("model", "tie_stiffness_factor"),
     "contact_stiffness_N_per_m2": ("model", "contact_stiffness_N_per_m2"),
     "installation_bending": ("model", "installation_bending"),
+    "rolling_contact": ("model", "rolling_contact"),
     "soft_support_force_N": ("model", "soft_support_force_N"),
     "axial_force_N": ("areas", "axial_force_N"),
     "twisting_moment_Nm": ("areas", "twisting_moment_Nm"),

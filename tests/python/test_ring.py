@@ -14,7 +14,7 @@ TOP_RING_KEYWORDS = dict(
     youngs_modulus_GPa=160, poisson_ratio=0.28, density_kg_m3=7200, tangential_force_N=13.0,
     bore_diameter_mm=90.2, groove_height_mm=1.53, groove_root_diameter_mm=82.2,
     upper_flank_tilt_deg=0.0, lower_flank_tilt_deg=0.0, sections=181, gap_grading=3.0,
-    tie="exact", installation_bending=True)
+    tie="exact", installation_bending=True, rolling_contact=False)
 
 
 @pytest.fixture(scope="module")
