@@ -97,9 +97,11 @@ int run_areas(const AreasOptions& o) {
   out.commit();
   std::printf("%s: %zu x %zu load cases in %.2f s (%ld contact iterations)\n", c.name.c_str(),
               a.axial_force_N.size(), a.twisting_moment_Nm.size(), seconds, a.contact_iterations);
-  std::printf("side clearance %.4g mm, throat circumference %.6g mm, mean static twist %.4g mrad\n",
-              a.side_clearance_m * 1e3, a.throat_circumference_m * 1e3,
-              a.static_twist_mean_rad * 1e3);
+  std::printf(
+      "side clearance %.4g mm, throat circumference %.6g mm, mean static twist %.4g mrad "
+      "(seated on the lower flank; free ring %.4g mrad)\n",
+      a.side_clearance_m * 1e3, a.throat_circumference_m * 1e3, a.static_twist_mean_rad * 1e3,
+      a.static_twist_free_mean_rad * 1e3);
   if (a.max_penetration_m > mesh::kPenetrationWarningFraction * a.side_clearance_m)
     std::fprintf(stderr,
                  "ringtwist: warning: %s: at the grid's largest loads corners sink %.3g um into "
@@ -121,6 +123,10 @@ int run_position(const PositionOptions& o) {
       "area above %.6e m^2, area below %.6e m^2, %d contact iterations, %d corner contacts%s\n",
       p.area_above_m2, p.area_below_m2, p.contact_iterations, p.flank_contacts,
       p.floating ? " (floating: the ring stays at its inserted position)" : "");
+  std::printf(
+      "contact forces (whole ring): upper flank %.6g N, lower flank %.6g N, liner %.6g N, soft "
+      "support %.3g N\n",
+      p.upper_flank_force_N, p.lower_flank_force_N, p.liner_force_N, p.soft_support_force_N);
   for (const std::string& w : p.warnings)
     std::fprintf(stderr, "ringtwist: warning: %s: %s\n", o.case_file.c_str(), w.c_str());
   std::printf("%10s %12s %14s %14s %16s %16s %18s %18s\n", "theta_rad", "twist_rad",

@@ -40,6 +40,7 @@
 #include "fea/chain_contact_solver.hpp"
 #include "fea/static_solver.hpp"
 #include "mesh/cross_section.hpp"
+#include "mesh/face_contact.hpp"
 #include "mesh/ring_case.hpp"
 #include "mesh/ring_section_properties.hpp"
 
@@ -57,6 +58,13 @@ struct SectionPosition {
   double gap_outer_bottom_m = 0.0;
   double gap_inner_bottom_m = 0.0;
   double liner_force_N = 0.0;  ///< radial contact force on the bore carried by this section
+  /// Flank contact force at each corner, along the flank's normal, pressing the flank (>= 0;
+  /// 0 where the corner is open) [N]: this section's share (its arc) of the half ring.
+  double force_outer_top_N = 0.0, force_inner_top_N = 0.0;
+  double force_outer_bottom_N = 0.0, force_inner_bottom_N = 0.0;
+  /// Section z of the face point that touches the bore [m]: the barrel's rolled contact point
+  /// (face_contact_point at this twist) with rolling contact, else the fixed contact point.
+  double liner_contact_z_m = 0.0;
 };
 
 struct RingPosition {
@@ -65,7 +73,16 @@ struct RingPosition {
   std::vector<SectionPosition> sections;
   double area_above_m2 = 0.0;  ///< gas-flow area over the upper flank, whole ring (SPEC 3.6)
   double area_below_m2 = 0.0;  ///< gas-flow area under the lower flank, whole ring
+  /// Contact forces, whole ring (both halves) [N]: on the upper and lower flank (normal to
+  /// it), on the bore (radial), and the soft axial support's (positive: it pushes the ring
+  /// down, i.e. the ring sits above its inserted height). For untilted flanks
+  /// F = upper - lower + soft support.
+  double upper_flank_force_N = 0.0, lower_flank_force_N = 0.0, liner_force_N = 0.0;
+  double soft_support_force_N = 0.0;
   int contact_iterations = 0;
+  /// Solves of the rolling contact's outer loop (1 unless a barrel contact reached a face
+  /// edge or left the bore; RingModel::run_rolling).
+  int rolling_iterations = 1;
   int flank_contacts = 0;  ///< corner springs in contact
   bool floating = false;   ///< no corner touches a flank
   double max_penetration_m = 0.0;
@@ -82,6 +99,13 @@ struct RingPosition {
 /// linear, small-rotation beam), solve() refuses the load.
 inline constexpr double kPenetrationWarningFraction = 0.01;
 inline constexpr double kPenetrationLimitFraction = 0.10;
+/// seat()'s first seating load sinks the corner line by this fraction of the side clearance
+/// (8.5 N on the shipped top ring); it grows tenfold per attempt up to 1e-3 of the clearance,
+/// far below what disturbs the areas (kPenetrationWarningFraction). The smallest load that
+/// seats the line is used because where both lower corners touch (a flat section) the load at
+/// one corner tilts the section by about the sinking over the radial width (1e-6 x d_gr / b).
+inline constexpr double kSeatingSinkFraction = 1e-6;
+inline constexpr int kSeatingAttempts = 4;
 
 class RingModel {
  public:
@@ -98,14 +122,32 @@ class RingModel {
   /// not on the start or on earlier solves.
   RingPosition solve(double axial_force_N, double twisting_moment_Nm,
                      const std::vector<char>* start = nullptr);
+  /// The seated state (docs/model.md, "Static twist"): the ring with its tension, pushed onto
+  /// its lower flank by an axial line load of total `seating_force_N` (> 0) acting at each
+  /// section's lower corner that the free ring holds lowest, along that corner's flank normal.
+  /// The load and the flank's reaction meet at the corner, so they put no lever on the section
+  /// (it is not pressed flat); once the whole corner line touches, a larger load only sinks
+  /// the line uniformly by load / penalty and the twist does not change.
+  RingPosition seat(double seating_force_N);
+  /// seat() with the load that sinks the corner line by kSeatingSinkFraction of the side
+  /// clearance, times 10 (kSeatingAttempts in all) while some section's corner still lifts
+  /// off; a line that lifts even then adds a warning naming how many sections lift.
+  RingPosition seat();
   /// Drops the solver's factor (the next solve refactorises from scratch), so that a sequence
   /// of solves repeats bit for bit whatever was solved before it (the area sweep's rows).
   void reset_solver_state();
 
   [[nodiscard]] const RingPosition& inserted() const { return inserted_; }
+  /// Per section: the lower corner that seat() loads, in the corner order outer-top,
+  /// outer-bottom, inner-top, inner-bottom (1: outer-bottom, 3: inner-bottom; its node is
+  /// section_nodes(i)[k + 1]): the one the free inserted ring holds closer to the lower flank.
+  [[nodiscard]] const std::vector<int>& seating_corners() const { return seat_corner_; }
   [[nodiscard]] const RingCase& ring_case() const { return case_; }
   [[nodiscard]] const CrossSection& section() const { return section_; }
   [[nodiscard]] const RingSectionProperties& properties() const { return props_; }
+  [[nodiscard]] const FaceContactProfile& face_contact() const { return face_; }
+  /// Whether the liner contact rolls (rolling_contact on, a barrel face, F_t > 0).
+  [[nodiscard]] bool rolling() const { return rolling_; }
   [[nodiscard]] const std::vector<double>& theta() const { return theta_; }
   [[nodiscard]] const std::vector<double>& weights() const { return weight_; }
   [[nodiscard]] double theta_end_rad() const { return theta_.back(); }
@@ -130,6 +172,11 @@ class RingModel {
   /// Throws CaseError beyond the model's validity; adds warnings near its edge.
   void check_validity(RingPosition& p) const;
   fea::Solution run(const Eigen::VectorXd& load, const std::vector<char>* start);
+  /// run() with the rolling contact's outer loop (docs/model.md): sections whose contact
+  /// would roll past the arc's end, or whose liner contact is open, get a correcting moment
+  /// k (phi - clamp(phi)) (k phi where the liner is open) until the corrections settle.
+  fea::Solution run_rolling(const Eigen::VectorXd& load, const std::vector<char>* start,
+                            int& outer);
   void build(const RingCase& c, const RingSectionProperties* properties);
 
   RingCase case_;
@@ -141,6 +188,12 @@ class RingModel {
   std::vector<std::array<int, 5>> nodes_;
   std::vector<std::array<int, 4>> corner_springs_;  ///< ot, ob, it, ib spring indices
   std::vector<int> liner_springs_;
+  std::vector<int> soft_springs_;
+  std::vector<int> seat_corner_;
+  FaceContactProfile face_;
+  bool rolling_ = false;
+  std::vector<double> roll_k_;            ///< per section: rolling stiffness N_0 rho [N m/rad]
+  double roll_lo_ = 0.0, roll_hi_ = 0.0;  ///< twists at which the contact reaches the face ends  ///< per section: 1 (outer-bottom) or 3 (inner-bottom)
   double R_centroid_ = 0.0, R_inner_ = 0.0, z_bottom_ = 0.0;
   Eigen::VectorXd base_load_, unit_force_load_, unit_moment_load_;
   std::unique_ptr<fea::ChainContactSolver> chain_;  ///< exact ties (default)
