@@ -43,8 +43,9 @@ struct RingModelOptions {
   bool installation_bending = true;
   /// Rolling face contact (docs/model.md): on a barrel face the liner reaction acts at the
   /// profile point nearest the bore for the section's twist, which rolls by rho phi along the
-  /// arc. Off: it acts at the apex whatever the twist (before this option existed).
-  bool rolling_contact = true;
+  /// arc. Off (the default, the seed's model and the one the cycle's seal band is calibrated
+  /// with): it acts at the apex whatever the twist.
+  bool rolling_contact = false;
   /// Force that moves a free-floating ring through the whole side clearance against the soft
   /// axial support that defines where a floating ring stays [N].
   double soft_support_force_N = 1.0e-3;

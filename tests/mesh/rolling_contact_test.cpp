@@ -144,6 +144,7 @@ TEST(RollingContact, FlatAndTaperFacesAreUnchanged) {
   RingCase flat = test::second_ring();
   flat.section.face = FaceProfile{};
   for (RingCase c : {test::second_ring(), flat}) {
+    c.model.rolling_contact = true;
     RingCase off = c;
     off.model.rolling_contact = false;
     RingModel a(c), b(off);
@@ -165,6 +166,7 @@ TEST(RollingContact, FlatAndTaperFacesAreUnchanged) {
 // chamfered barrel ring's seated static twist is smaller with it (rolling resists twist).
 TEST(RollingContact, ShippedBarrelRingAndAChamferedBarrelRing) {
   RingCase top = test::top_ring();
+  top.model.rolling_contact = true;  // opt-in (the default is the contact fixed at the apex)
   RingModel m(top);
   ASSERT_TRUE(m.rolling());
   for (double F : top.axial_force_grid_N)
@@ -179,6 +181,7 @@ TEST(RollingContact, ShippedBarrelRingAndAChamferedBarrelRing) {
   c.groove.root_diameter_m = 81e-3;
   c.section.inner = {InnerFeatureKind::Bevel, Side::Top, 0.6e-3, 0.6e-3};
   c.section.face.barrel_drop_m = 10e-6;
+  c.model.rolling_contact = true;
   RingCase off = c;
   off.model.rolling_contact = false;
   RingModel a(c), b(off);
