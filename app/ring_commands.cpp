@@ -16,6 +16,7 @@
 #include "viz/area_surface.hpp"
 #include "viz/groove_snapshot.hpp"
 #include "viz/ring_view_3d.hpp"
+#include "viz/value_text.hpp"
 #include "viz/vtk_export.hpp"
 
 namespace ringtwist::app {
@@ -97,11 +98,16 @@ int run_areas(const AreasOptions& o) {
   out.commit();
   std::printf("%s: %zu x %zu load cases in %.2f s (%ld contact iterations)\n", c.name.c_str(),
               a.axial_force_N.size(), a.twisting_moment_Nm.size(), seconds, a.contact_iterations);
+  // Twists no finer than the model resolves them (a 10 nm corner movement over the section's
+  // width, as in the groove snapshot): a symmetric ring's seated 4e-8 rad is the soft support's
+  // lever, not a twist.
+  const double twist_resolution_mrad = 1e-8 / c.section.radial_width_m * 1e3;
   std::printf(
-      "side clearance %.4g mm, throat circumference %.6g mm, mean static twist %.4g mrad "
-      "(seated on the lower flank; free ring %.4g mrad)\n",
-      a.side_clearance_m * 1e3, a.throat_circumference_m * 1e3, a.static_twist_mean_rad * 1e3,
-      a.static_twist_free_mean_rad * 1e3);
+      "side clearance %.4g mm, throat circumference %.6g mm, mean static twist %s mrad "
+      "(seated on the lower flank; free ring %s mrad)\n",
+      a.side_clearance_m * 1e3, a.throat_circumference_m * 1e3,
+      viz::resolved_text(a.static_twist_mean_rad * 1e3, twist_resolution_mrad, 4).c_str(),
+      viz::resolved_text(a.static_twist_free_mean_rad * 1e3, twist_resolution_mrad, 4).c_str());
   if (a.max_penetration_m > mesh::kPenetrationWarningFraction * a.side_clearance_m)
     std::fprintf(stderr,
                  "ringtwist: warning: %s: at the grid's largest loads corners sink %.3g um into "
