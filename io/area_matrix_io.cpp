@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/json_file.hpp"
 #include "mesh/area_matrix_inputs.hpp"
 
 namespace ringtwist::io {
@@ -73,14 +74,7 @@ std::string area_matrices_csv(const mesh::AreaMatrices& a) {
 }
 
 mesh::AreaMatrices read_area_matrices_json(const std::string& file, AreaMatrixInputs* inputs) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file + ": cannot open the area-matrix file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(file + ": not valid JSON: " + e.what());
-  }
+  const nlohmann::json j = read_json_file(file, "area-matrix file");
   mesh::AreaMatrices a;
   auto need = [&](const char* key) -> const nlohmann::json& {
     if (!j.contains(key)) throw std::runtime_error(file + ": missing field \"" + key + "\"");

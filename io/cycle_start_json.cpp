@@ -1,8 +1,11 @@
 #include "io/cycle_start_json.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <iterator>
 #include <stdexcept>
+
+#include "io/json_file.hpp"
 
 namespace ringtwist::io {
 
@@ -10,6 +13,8 @@ namespace {
 
 constexpr const char* kFormat = "ringtwist periodic start";
 constexpr int kVersion = 1;
+constexpr ringgas::Seat kSeats[] = {ringgas::Seat::Lower, ringgas::Seat::Upper,
+                                    ringgas::Seat::Floating};
 
 const char* seat_name(ringgas::Seat s) {
   switch (s) {
@@ -41,14 +46,7 @@ nlohmann::json cycle_start_json(const ringgas::EngineCase& e, const ringgas::Cyc
 }
 
 ringgas::CycleStart read_cycle_start_json(const std::string& file, const ringgas::EngineCase& e) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file + ": cannot open the periodic-start file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const std::exception& ex) {
-    throw std::runtime_error(file + ": not valid JSON: " + ex.what());
-  }
+  const nlohmann::json j = read_json_file(file, "periodic-start file");
   auto fail = [&](const std::string& what) { throw std::runtime_error(file + ": " + what); };
   if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
     fail("not a periodic-start file (\"format\" must be \"" + std::string(kFormat) +
@@ -72,16 +70,12 @@ ringgas::CycleStart read_cycle_start_json(const std::string& file, const ringgas
          std::to_string(e.rings.size()) + " rings");
   for (std::size_t k = 0; k < seats.size(); ++k) {
     const std::string name = seats[k].is_string() ? seats[k].get<std::string>() : seats[k].dump();
-    if (name == "lower") {
-      s.seats.push_back(ringgas::Seat::Lower);
-    } else if (name == "upper") {
-      s.seats.push_back(ringgas::Seat::Upper);
-    } else if (name == "floating") {
-      s.seats.push_back(ringgas::Seat::Floating);
-    } else {
+    const auto seat = std::find_if(std::begin(kSeats), std::end(kSeats),
+                                   [&](ringgas::Seat t) { return name == seat_name(t); });
+    if (seat == std::end(kSeats))
       fail("\"seats\"[" + std::to_string(k) + "]: " + name +
            " (allowed: \"lower\", \"upper\", \"floating\")");
-    }
+    s.seats.push_back(*seat);
   }
   const nlohmann::json& state = j["state"];
   for (std::size_t i = 0; i < state.size(); ++i) {
