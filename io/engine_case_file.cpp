@@ -149,13 +149,11 @@ void read_lubrication(TableReader t, ringgas::LubricationCase& l, double stroke_
   l.liner_poisson_ratio = optional_value(t, "liner_poisson_ratio", l.liner_poisson_ratio);
   l.boundary_friction = optional_value(t, "boundary_friction", l.boundary_friction);
   if (const auto c = t.optional_number("cells")) {
-    if (!(*c >= 8 && *c <= 96) || std::floor(*c) != *c)
-      t.fail("cells",
-             "must be an integer in [8, 96] (finer grids: the film's active set did not always "
-             "converge near the dead centres), got " +
-                 number_text(*c));
+    if (!(*c >= 8 && *c <= 192) || std::floor(*c) != *c)
+      t.fail("cells", "must be an integer in [8, 192], got " + number_text(*c));
     l.cells = static_cast<int>(*c);
   }
+  if (t.has("grid")) l.graded_grid = t.string("grid", {"graded", "uniform"}) == "graded";
   if (t.has("condition"))
     l.condition = t.string("condition", {"reynolds", "half_sommerfeld"}) == "reynolds"
                       ? ringgas::lube::CavitationCondition::Reynolds

@@ -14,6 +14,10 @@ namespace ringtwist::ringgas {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
+// The film's graded grid (film_grid.hpp, docs/lubrication.md "Cells"): h_ref = 2 sigma, half
+// of the cells even.
+constexpr double kGridReferenceRoughness = 2.0;
+constexpr double kGridUniformShare = 0.5;
 
 int vertex_index(const std::vector<mesh::Point2>& poly, const mesh::Point2& p) {
   for (std::size_t i = 0; i < poly.size(); ++i)
@@ -340,6 +344,8 @@ void PackModel::set_geometry(PackRing& pr, std::size_t k) {
     const LubricationCase& lc = e_.lubrication;
     lube::RingFilmParameters fp;
     fp.cells = lc.cells;
+    fp.grid_reference_roughness = lc.graded_grid ? kGridReferenceRoughness : 0.0;
+    fp.grid_uniform_share = kGridUniformShare;
     fp.condition = lc.condition;
     fp.asperity.sigma_m = lube::combined_roughness_m(lc.ring_roughness_m, lc.liner_roughness_m);
     fp.asperity.contact_modulus_Pa =

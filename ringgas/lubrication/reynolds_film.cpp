@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "ringgas/lubrication/film_grid.hpp"
+
 namespace ringtwist::ringgas::lube {
 
 namespace {
@@ -56,33 +58,49 @@ double average_gap_m(double h, double sigma) {
 }
 
 ReynoldsFilm::ReynoldsFilm(const FaceProfile& profile, int cells, double sigma)
-    : n_(cells), sigma_(sigma) {
+    : ReynoldsFilm(profile,
+                   cells >= 4 ? uniform_cell_faces(profile, cells)
+                              : throw std::invalid_argument("ReynoldsFilm: need at least 4 cells"),
+                   sigma) {}
+
+ReynoldsFilm::ReynoldsFilm(const FaceProfile& profile, std::vector<double> faces, double sigma)
+    : n_(static_cast<int>(faces.size()) - 1), sigma_(sigma), zf_(std::move(faces)) {
   validate(profile);
-  if (cells < 4) throw std::invalid_argument("ReynoldsFilm: need at least 4 cells");
+  if (n_ < 4) throw std::invalid_argument("ReynoldsFilm: need at least 4 cells");
   if (!(sigma >= 0.0) || !std::isfinite(sigma))
     throw std::invalid_argument("ReynoldsFilm: roughness sigma must be >= 0");
-  z0_ = profile.bottom_z_m();
-  dz_ = profile.width_m() / n_;
+  if (std::abs(zf_.front() - profile.bottom_z_m()) > 1e-12 * profile.width_m() ||
+      std::abs(zf_.back() - profile.top_z_m()) > 1e-12 * profile.width_m())
+    throw std::invalid_argument("ReynoldsFilm: the cell faces must span the face");
+  for (int i = 0; i < n_; ++i)
+    if (!(zf_[i + 1] > zf_[i]) || !std::isfinite(zf_[i + 1]))
+      throw std::invalid_argument("ReynoldsFilm: cell faces must increase strictly");
+  z0_ = zf_.front();
+  width_ = zf_.back() - z0_;
+  dz_ = 0.0;
+  for (int i = 0; i < n_; ++i) dz_ = std::max(dz_, zf_[i + 1] - zf_[i]);
   const int m = 2 * n_ + 1;
   z_node_.resize(m);
   recess_node_.resize(m);
   h_node_.assign(m, 0.0);
   h_nom_.assign(m, 0.0);
   dhT_node_.assign(m, 1.0);
-  for (int k = 0; k < m; ++k) {
-    z_node_[k] = z0_ + 0.5 * dz_ * k;
-    recess_node_[k] = profile.recess_at(z_node_[k]);
+  for (int i = 0; i < n_; ++i) {
+    z_node_[2 * i] = zf_[i];
+    z_node_[2 * i + 1] = 0.5 * (zf_[i] + zf_[i + 1]);
   }
+  z_node_[m - 1] = zf_.back();
+  for (int k = 0; k < m; ++k) recess_node_[k] = profile.recess_at(z_node_[k]);
   const std::size_t N = static_cast<std::size_t>(n_);
   zc_.resize(N);
-  for (int i = 0; i < n_; ++i) zc_[i] = z0_ + (i + 0.5) * dz_;
+  for (int i = 0; i < n_; ++i) zc_[i] = z_node_[2 * i + 1];
   for (auto* v :
        {&lo_, &hi_, &w_, &c_, &hlo_, &hhi_, &hc_, &src_, &bound_, &sq_, &cp_, &pa_, &pb_, &p_})
     v->assign(N, 0.0);
   for (int i = 0; i < n_; ++i) {
-    lo_[i] = z0_ + i * dz_;
-    hi_[i] = lo_[i] + dz_;
-    w_[i] = dz_;
+    lo_[i] = zf_[i];
+    hi_[i] = zf_[i + 1];
+    w_[i] = hi_[i] - lo_[i];
     c_[i] = zc_[i];
   }
   K_.assign(N + 1, 0.0);
@@ -105,11 +123,14 @@ void ReynoldsFilm::set_gap(double h_min, double twist) {
   double y_min = h_node_[k_min];
   z_min_ = z_node_[k_min];
   if (k_min > 0 && k_min < m - 1) {
-    const double y1 = h_node_[k_min - 1], y0 = h_node_[k_min], y2 = h_node_[k_min + 1];
-    const double curv = y1 - 2.0 * y0 + y2;
-    if (curv > 0.0) {
-      y_min = y0 - 0.125 * (y1 - y2) * (y1 - y2) / curv;
-      z_min_ += 0.5 * (y1 - y2) / curv * 0.5 * dz_;
+    // The parabola through the node and its neighbours (Newton form about the node).
+    const double y0 = h_node_[k_min - 1], y1 = h_node_[k_min], y2 = h_node_[k_min + 1];
+    const double d1 = z_node_[k_min] - z_node_[k_min - 1], d2 = z_node_[k_min + 1] - z_node_[k_min];
+    const double f01 = (y1 - y0) / d1, f12 = (y2 - y1) / d2, c = (f12 - f01) / (d1 + d2);
+    if (c > 0.0) {
+      const double slope = f01 + c * d1;
+      y_min = y1 - 0.25 * slope * slope / c;
+      z_min_ -= 0.5 * slope / c;
     }
   }
   h_min_ = h_min;
@@ -132,19 +153,25 @@ void ReynoldsFilm::set_gap(double h_min, double twist) {
   }
 }
 
+int ReynoldsFilm::cell_at(double z) const {
+  const auto it = std::upper_bound(zf_.begin(), zf_.end(), z);
+  return std::clamp(static_cast<int>(it - zf_.begin()) - 1, 0, n_ - 1);
+}
+
+int ReynoldsFilm::node_interval(double z) const {
+  const int i = cell_at(z);
+  return std::min(2 * i + (z >= zc_[i] ? 1 : 0), 2 * n_ - 1);
+}
+
 double ReynoldsFilm::dhT_at(double z) const {
-  const double x = (z - z0_) / (0.5 * dz_);
-  int k = static_cast<int>(std::floor(x));
-  k = std::clamp(k, 0, 2 * n_ - 1);
-  const double t = x - k;
+  const int k = node_interval(z);
+  const double t = (z - z_node_[k]) / (z_node_[k + 1] - z_node_[k]);
   return dhT_node_[k] + t * (dhT_node_[k + 1] - dhT_node_[k]);
 }
 
 double ReynoldsFilm::gap_at(double z) const {
-  const double x = (z - z0_) / (0.5 * dz_);
-  int k = static_cast<int>(std::floor(x));
-  k = std::clamp(k, 0, 2 * n_ - 1);
-  const double t = x - k;
+  const int k = node_interval(z);
+  const double t = (z - z_node_[k]) / (z_node_[k + 1] - z_node_[k]);
   return h_node_[k] + t * (h_node_[k + 1] - h_node_[k]);
 }
 
@@ -157,18 +184,18 @@ void ReynoldsFilm::prepare(const FilmFlow& f, double z_in) {
   b_ = n_ - 1;
   dry_len_ = dry_mom_ = 0.0;
   p_lead_ = U > 0.0 ? f.p_top_Pa : f.p_bottom_Pa;
-  // The cells are the uniform grid but for the inlet cell, cut at z_in when starved (a cell
-  // thinner than 1e-6 dz is dropped: its pressure is the meniscus's).
+  // The cells are the grid's but for the inlet cell, cut at z_in when starved (a cell
+  // thinner than 1e-6 of its width is dropped: its pressure is the meniscus's).
   if (cut_ >= 0) {
-    lo_[cut_] = z0_ + cut_ * dz_;
-    hi_[cut_] = lo_[cut_] + dz_;
-    w_[cut_] = dz_;
+    lo_[cut_] = zf_[cut_];
+    hi_[cut_] = zf_[cut_ + 1];
+    w_[cut_] = hi_[cut_] - lo_[cut_];
     c_[cut_] = zc_[cut_];
     cut_ = -1;
   }
   if (U < 0.0 && z_in > z0_) {
-    a_ = std::clamp(static_cast<int>((z_in - z0_) / dz_), 0, n_ - 1);
-    if (hi_[a_] - z_in < 1e-6 * dz_) ++a_;
+    a_ = cell_at(z_in);
+    if (hi_[a_] - z_in < 1e-6 * w_[a_]) ++a_;
     if (a_ <= b_ && z_in > lo_[a_]) {
       cut_ = a_;
       lo_[a_] = z_in;
@@ -176,8 +203,8 @@ void ReynoldsFilm::prepare(const FilmFlow& f, double z_in) {
     dry_len_ = z_in - z0_;
     dry_mom_ = 0.5 * (z_in * z_in - z0_ * z0_);
   } else if (U > 0.0 && z_in < top) {
-    b_ = std::clamp(static_cast<int>((z_in - z0_) / dz_), 0, n_ - 1);
-    if (z_in - lo_[b_] < 1e-6 * dz_) --b_;
+    b_ = cell_at(z_in);
+    if (z_in - lo_[b_] < 1e-6 * w_[b_]) --b_;
     if (b_ >= a_ && z_in < hi_[b_]) {
       cut_ = b_;
       hi_[b_] = z_in;
@@ -194,16 +221,15 @@ void ReynoldsFilm::prepare(const FilmFlow& f, double z_in) {
     hc_[i] = h_node_[2 * i + 1];
     hhi_[i] = h_node_[2 * i + 2];
     src_[i] = u_m_ * (hhi_[i] - hlo_[i]);
-    sq_[i] = rough ? dz_ * dhT_node_[2 * i + 1] : dz_;  // d(film volume)/d(h_min)
+    sq_[i] = rough ? w_[i] * dhT_node_[2 * i + 1] : w_[i];  // d(film volume)/d(h_min)
     bound_[i] = p_lo;
   }
   // Downstream of the smallest gap (centres beyond z_min in the liner's direction) the cavity
   // is vented to the trailing edge.
-  const double t = (z_min_ - z0_) / dz_ - 0.5;
   if (U > 0.0)
-    for (int i = 0; i < std::min(n_, static_cast<int>(std::ceil(t))); ++i) bound_[i] = p_trail;
+    for (int i = 0; i < n_ && zc_[i] < z_min_; ++i) bound_[i] = p_trail;
   else if (U < 0.0)
-    for (int i = std::max(0, static_cast<int>(std::floor(t)) + 1); i < n_; ++i) bound_[i] = p_trail;
+    for (int i = n_ - 1; i >= 0 && zc_[i] > z_min_; --i) bound_[i] = p_trail;
   if (cut_ >= 0) {
     const int i = cut_;
     w_[i] = hi_[i] - lo_[i];
@@ -217,13 +243,11 @@ void ReynoldsFilm::prepare(const FilmFlow& f, double z_in) {
     bound_[i] = downstream ? p_trail : p_lo;
   }
   if (a_ > b_) return;
-  const double k12 = 1.0 / (12.0 * mu), k_interior = k12 / dz_;
+  // Conductances h^3 / (12 mu d) at the faces, d the distance of the centres (the cut cell's
+  // own centre where the inlet cuts it).
+  const double k12 = 1.0 / (12.0 * mu);
   const auto cube = [](double h) { return h * h * h; };
-  for (int i = a_ + 1; i <= b_; ++i) K_[i] = cube(hlo_[i]) * k_interior;
-  if (cut_ >= 0) {
-    const int j = cut_ == a_ ? a_ + 1 : b_;  // the face between the cut cell and its neighbour
-    if (j > a_ && j <= b_) K_[j] = cube(hlo_[j]) * k12 / (c_[j] - c_[j - 1]);
-  }
+  for (int i = a_ + 1; i <= b_; ++i) K_[i] = cube(hlo_[i]) * k12 / (c_[i] - c_[i - 1]);
   K_[a_] = cube(hlo_[a_]) * k12 / (c_[a_] - lo_[a_]);
   K_[b_ + 1] = cube(hhi_[b_]) * k12 / (hi_[b_] - c_[b_]);
 }
@@ -244,6 +268,7 @@ int ReynoldsFilm::active_set(const FilmFlow& f, Mode mode, double value, double 
       std::max({std::abs(f.p_top_Pa - f.p_bottom_Pa), std::abs(f.p_top_Pa), 1.0});
   const int max_steps = kActiveSetStepsPerCell * (b_ - a_ + 1) + 8;
   int release = 1;  // cells released at a receding cavity front per step (doubles, see below)
+  bool doubling = true;  // off after the first overshoot (see below)
   for (int it = 1; it <= max_steps; ++it) {
     // Rows (free: the Reynolds operator's mass balance; cavitated: p = p_c) eliminated as they
     // are built (Thomas; free rows are diagonally dominant), for the right-hand side without
@@ -379,7 +404,11 @@ int ReynoldsFilm::active_set(const FilmFlow& f, Mode mode, double value, double 
           cav_next_[j] = 0;
       }
     }
-    release = added ? 1 : 2 * release;
+    // An overshoot after a doubled release turns the doubling off for this solve: on a
+    // flat land downstream of a wedge the doubling otherwise cycles (free 1, 2, 4 cells, all
+    // re-cavitate, again), and the plain active set is finite (one cell per front and step).
+    if (added && release > 1) doubling = false;
+    release = added || !doubling ? 1 : 2 * release;
     for (int i = a_; i <= b_; ++i) cav_[i] = cav_next_[i];
     // Half-Sommerfeld: the set only cuts the load; with V given one solve is the answer.
     if (!changed || (!reynolds && mode == Mode::Squeeze)) return it;
@@ -399,8 +428,7 @@ double ReynoldsFilm::inv_h(double h0, double h1, double L) {
 }
 
 // Streamers of fraction min(1, h_c / h) on a half cell: integral min(1, h_c / h) / h dz.
-double ReynoldsFilm::streamer_half(double h0, double h1, double h_c) const {
-  const double L = 0.5 * dz_;
+double ReynoldsFilm::streamer_half(double h0, double h1, double h_c, double L) {
   if (h0 >= h_c && h1 >= h_c) return h_c * L / (h0 * h1);
   return std::min(1.0, 2.0 * h_c / (h0 + h1)) * inv_h(h0, h1, L);
 }
@@ -408,26 +436,26 @@ double ReynoldsFilm::streamer_half(double h0, double h1, double h_c) const {
 // integral of dz / h over [za, zb] (za <= zb) of the gap linear between nodes.
 double ReynoldsFilm::full_integral(double za, double zb) const {
   double sum = 0.0;
-  const double step = 0.5 * dz_;
   double z = za;
-  while (zb - z > 1e-15 * dz_) {
-    const double zn = std::min(zb, z0_ + step * (std::floor((z - z0_) / step + 1e-9) + 1.0));
-    sum += inv_h(gap_at(z), gap_at(zn), zn - z);
-    z = zn;
+  for (int k = node_interval(za); zb - z > 1e-15 * dz_; ++k) {
+    const double zn = k + 1 < 2 * n_ + 1 ? std::min(zb, z_node_[k + 1]) : zb;
+    if (zn > z) sum += inv_h(gap_at(z), gap_at(zn), zn - z);
+    z = std::max(z, zn);
   }
   return sum;
 }
 
 double ReynoldsFilm::streamer_integral(double za, double zb, double h_c) const {
   double sum = 0.0;
-  const double step = 0.5 * dz_;
   double z = za;
-  while (zb - z > 1e-15 * dz_) {
-    const double zn = std::min(zb, z0_ + step * (std::floor((z - z0_) / step + 1e-9) + 1.0));
-    const double h0 = gap_at(z), h1 = gap_at(zn);
-    sum += h0 >= h_c && h1 >= h_c ? h_c * (zn - z) / (h0 * h1)
-                                  : std::min(1.0, 2.0 * h_c / (h0 + h1)) * inv_h(h0, h1, zn - z);
-    z = zn;
+  for (int k = node_interval(za); zb - z > 1e-15 * dz_; ++k) {
+    const double zn = k + 1 < 2 * n_ + 1 ? std::min(zb, z_node_[k + 1]) : zb;
+    if (zn > z) {
+      const double h0 = gap_at(z), h1 = gap_at(zn);
+      sum += h0 >= h_c && h1 >= h_c ? h_c * (zn - z) / (h0 * h1)
+                                    : std::min(1.0, 2.0 * h_c / (h0 + h1)) * inv_h(h0, h1, zn - z);
+    }
+    z = std::max(z, zn);
   }
   return sum;
 }
@@ -487,7 +515,7 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
     for (int j = k; j < k_end; ++j) {
       const int i = cell(j);
       couette += i == cut_ ? full_integral(lo_[i], hi_[i])
-                           : inv_h(hlo_[i], hc_[i], 0.5 * dz_) + inv_h(hc_[i], hhi_[i], 0.5 * dz_);
+                           : inv_h(hlo_[i], hc_[i], 0.5 * w_[i]) + inv_h(hc_[i], hhi_[i], 0.5 * w_[i]);
     }
     double z_c = kInf;  // rupture inside the next (cavitated) cell, if located
     if (k_end > k && k_end < len) {
@@ -506,12 +534,20 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
         const auto psi = [&](double z) { return u_m_ * gap_at(z) - q_f + Vf * (z - face); };
         // The gap is linear between nodes (spacing dz/2): psi is piecewise linear, its first
         // root beyond the last full centre is found exactly.
-        const double step = 0.5 * dz_, dir = down ? -1.0 : 1.0;
+        const double dir = down ? -1.0 : 1.0;
         double za = c_[i1], fa = psi(za);
-        double zn = z0_ + step * (down ? std::ceil((za - z0_) / step - 1e-9) - 1.0
-                                       : std::floor((za - z0_) / step + 1e-9) + 1.0);
+        // The first node beyond za in the direction of the walk.
+        int kn = node_interval(za);
+        if (down) {
+          if (z_node_[kn] >= za - 1e-9 * w_[i1]) --kn;
+        } else {
+          ++kn;
+          if (z_node_[kn] <= za + 1e-9 * w_[i1]) ++kn;
+        }
+        kn = std::clamp(kn, 0, 2 * n_);
         for (int guard = 0; guard < 8; ++guard) {
-          const bool last = dir * (zn - far) >= 0.0;
+          const double zn = z_node_[kn];
+          const bool last = dir * (zn - far) >= 0.0 || kn == 0 || kn == 2 * n_;
           const double zb = last ? far : zn, fb = psi(zb);
           if ((fa > 0.0) != (fb > 0.0)) {
             z_c = za + (zb - za) * fa / (fa - fb);
@@ -520,7 +556,7 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
           if (last) break;
           za = zb;
           fa = fb;
-          zn += dir * step;
+          kn += down ? -1 : 1;
         }
       }
       // Between the last full centre and z_c the film is full: correct the midpoint sum for
@@ -546,7 +582,8 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
       } else if (i == cut_) {
         couette += streamer_integral(lo_[i], hi_[i], h_c);
       } else {
-        couette += streamer_half(hlo_[i], hc_[i], h_c) + streamer_half(hc_[i], hhi_[i], h_c);
+        couette += streamer_half(hlo_[i], hc_[i], h_c, 0.5 * w_[i]) +
+                   streamer_half(hc_[i], hhi_[i], h_c, 0.5 * w_[i]);
       }
     }
     k = k_cav;
@@ -576,7 +613,7 @@ FilmSolution ReynoldsFilm::solve_at_inlet(const FilmFlow& f, Mode mode, double v
     // non-increasing in it (the complementarity solution of an M-matrix is monotone in the
     // right-hand side).
     const double Vs =
-        std::max(1e-6, std::abs(f.sliding_velocity_m_s) * h_node_[2 * n_ / 2] / (n_ * dz_));
+        std::max(1e-6, std::abs(f.sliding_velocity_m_s) * h_node_[2 * n_ / 2] / width_);
     const auto load_at = [&](double v) {
       double vv;
       bool ub;
@@ -645,7 +682,7 @@ FilmSolution ReynoldsFilm::solve(const FilmFlow& f, Mode mode, double value, dou
     r = solve_at_inlet(f, mode, value, damping, zc, inflow);
     its += r.iterations;
     const double fc = inflow - supply;
-    if (std::abs(fc) <= 1e-9 * supply || std::abs(zb - za) < 1e-9 * dz_) break;
+    if (std::abs(fc) <= 1e-9 * supply || std::abs(zb - za) < 1e-9 * width_ / n_) break;
     if ((fc > 0.0) == (fa > 0.0)) {
       za = zc;
       fa = fc;

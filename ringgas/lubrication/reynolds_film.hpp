@@ -38,9 +38,10 @@
 // Couette flux of the smallest gap (h_oil < h_min / 2) fills the gap nowhere: no film, no
 // shear, the layer passes.
 //
-// Discretisation: N equal cells on the face; pressure at cell centres, conductances
-// h^3 / (12 mu d) at the faces (h evaluated there), the Couette term as the exact difference
-// u_m (h_hi - h_lo), the edge pressures half a cell from the first centres. The gap is linear
+// Discretisation: N cells on the face, equal or graded (film_grid.hpp); pressure at cell
+// centres, conductances h^3 / (12 mu d) at the faces (h evaluated there, d the distance of the
+// neighbouring centres), the Couette term as the exact difference u_m (h_hi - h_lo), the edge
+// pressures half a cell from the first centres. The gap is linear
 // between the 2N + 1 nodes (faces and centres); the Couette shear integrates 1/h (and the
 // streamers' h_c/h^2) exactly on it, which matters at a taper's contact edge, where the gap
 // doubles within a few um. Second order in the cell size for load and friction (tests:
@@ -126,6 +127,11 @@ class ReynoldsFilm {
  public:
   /// Throws std::invalid_argument for an invalid profile, fewer than 4 cells or sigma < 0.
   ReynoldsFilm(const FaceProfile& profile, int cells = 80, double roughness_sigma_m = 0.0);
+  /// On the given cells (their N + 1 faces, increasing from the face's bottom to its top, e.g.
+  /// film_cell_faces() of film_grid.hpp). Throws std::invalid_argument for fewer than 4 cells
+  /// or faces that do not span the profile.
+  ReynoldsFilm(const FaceProfile& profile, std::vector<double> cell_faces_z_m,
+               double roughness_sigma_m);
 
   /// The film for the next solves: smallest nominal gap h_min [m] (> 0 for smooth surfaces,
   /// any finite value for rough ones) and the ring's twist [rad].
@@ -140,9 +146,11 @@ class ReynoldsFilm {
                                double separation_damping = 0.0);
 
   [[nodiscard]] int cells() const { return n_; }
+  /// The widest cell [m] (all of them on a uniform grid).
   [[nodiscard]] double cell_width_m() const { return dz_; }
+  [[nodiscard]] const std::vector<double>& cell_faces_z_m() const { return zf_; }
   [[nodiscard]] double bottom_z_m() const { return z0_; }
-  [[nodiscard]] double top_z_m() const { return z0_ + n_ * dz_; }
+  [[nodiscard]] double top_z_m() const { return zf_.back(); }
   /// z of the smallest gap of the current set_gap() [m].
   [[nodiscard]] double min_gap_z_m() const { return z_min_; }
   [[nodiscard]] double h_min_m() const { return h_min_; }
@@ -167,15 +175,18 @@ class ReynoldsFilm {
                  bool& unbounded);
   FilmSolution post(const FilmFlow& flow, double V, double z_in, double& inflow) const;
   [[nodiscard]] double gap_at(double z) const;
+  [[nodiscard]] int cell_at(double z) const;        // cell containing z (clamped)
+  [[nodiscard]] int node_interval(double z) const;  // k: z_node_[k] <= z < z_node_[k + 1]
   static double inv_h(double h0, double h1, double L);
-  [[nodiscard]] double streamer_half(double h0, double h1, double h_c) const;
+  static double streamer_half(double h0, double h1, double h_c, double L);
   [[nodiscard]] double full_integral(double za, double zb) const;
   [[nodiscard]] double streamer_integral(double za, double zb, double h_c) const;
   [[nodiscard]] double dhT_at(double z) const;
 
   int n_ = 0;
-  double z0_ = 0.0, dz_ = 0.0;
   double sigma_ = 0.0;
+  std::vector<double> zf_;  // cell faces
+  double z0_ = 0.0, width_ = 0.0, dz_ = 0.0;  // dz_: the widest cell
   std::vector<double> z_node_, recess_node_, h_node_, h_nom_, dhT_node_;
   double h_min_ = 0.0, z_min_ = 0.0;
   bool gap_set_ = false;

@@ -7,7 +7,14 @@
 namespace ringtwist::ringgas::lube {
 
 RingFilm::RingFilm(const FaceProfile& profile, const RingFilmParameters& p)
-    : profile_(profile), p_(p), film_(profile, p.cells, p.asperity.sigma_m) {
+    : profile_(profile),
+      p_(p),
+      film_(profile,
+            film_cell_faces(profile, {.cells = p.cells,
+                                      .reference_film_m =
+                                          p.grid_reference_roughness * p.asperity.sigma_m,
+                                      .uniform_share = p.grid_uniform_share}),
+            p.asperity.sigma_m) {
   validate(p_.asperity);
   if (!(p_.separation_time_s > 0.0) || !(p_.friction_velocity_m_s > 0.0))
     throw std::invalid_argument(

@@ -68,12 +68,17 @@
 
 #include "ringgas/lubrication/asperity_contact.hpp"
 #include "ringgas/lubrication/face_profile.hpp"
+#include "ringgas/lubrication/film_grid.hpp"
 #include "ringgas/lubrication/reynolds_film.hpp"
 
 namespace ringtwist::ringgas::lube {
 
 struct RingFilmParameters {
   int cells = 24;  ///< finite volumes on the face (see "Cells" above)
+  /// The cells' grading (film_grid.hpp): h_ref = grid_reference_roughness x sigma (0, or
+  /// sigma = 0: equal cells) and the share of cells spread evenly.
+  double grid_reference_roughness = 0.0;
+  double grid_uniform_share = 0.5;
   CavitationCondition condition = CavitationCondition::Reynolds;
   AsperityParameters asperity;        ///< sigma, E*, f_b, ...
   double separation_time_s = 2.0e-6;  ///< tau of the separation damping (see above)
