@@ -291,7 +291,13 @@ bool PackModel::on_roots(double t, std::vector<double>& y, const std::vector<int
       }
       impacts_.push_back(ev);
       changed = true;
-    } else if ((seat_[k] == Seat::Lower && F > Q_low) || (seat_[k] == Seat::Upper && -F > Q_up)) {
+    } else if ((seat_[k] == Seat::Lower && F > Q_low) || (seat_[k] == Seat::Upper && -F > Q_up) ||
+               fired[2 * k] > 0) {
+      // Lift-off (Eq. 15). CVODE reports a rising root where g = (force pulling away) -
+      // adhesion has turned >= 0; evaluated again here the force can fall a rounding short of
+      // the adhesion (the oil film's warm-started active set), and a ring left seated past its
+      // root would stay glued to the flank until the force turned back (the lubricated case's
+      // oil ring held 36 N on its upper flank for 200 deg): a rising root lifts off.
       seat_[k] = Seat::Floating;
       v = 0.0;
       changed = true;

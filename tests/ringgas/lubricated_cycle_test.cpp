@@ -48,6 +48,58 @@ TEST(LubricatedCycle, ConvergesAndConservesMass) {
     }
 }
 
+// Two cycles from cold (the least run_cycles() runs), and that is the periodic state: two more
+// cycles from its end change the state by less than the tolerance each, and blow-by and
+// friction power per ring by less than 1e-4 (measured 3e-5 and 7e-6). It used to take four:
+// the oil ring's lift-off root from its upper flank fired at ~505 deg of the second cycle, but
+// the force re-evaluated at the root fell a rounding short of the adhesion, so the ring stayed
+// seated with 36 N pulling it off for 200 deg and ended the cycle on the wrong flank.
+TEST(LubricatedCycle, ConvergesInTwoCyclesToThePeriodicState) {
+  const CycleResult& r = result();
+  EXPECT_EQ(r.cycles, 2);
+  const EngineCase e = lubricated();
+  CycleStepper more(e, r.chamber.trace);
+  CycleStart start = r.end;
+  for (int c = 0; c < 2; ++c) {
+    const CycleResult next = more.run(start);
+    EXPECT_LE(next.cycle_change.front(), 1.0) << c;
+    EXPECT_NEAR(next.blowby_kg_per_cycle / r.blowby_kg_per_cycle, 1.0, 1e-4) << c;
+    for (std::size_t k = 0; k < 3; ++k)
+      EXPECT_NEAR(next.friction_power_W[k] / r.friction_power_W[k], 1.0, 1e-4) << c << k;
+    start = next.end;
+  }
+}
+
+// Eq. 15 over the first three cycles from cold: a no-twist ring on its upper flank
+// (x = clearance) is never pulled down by more than the adhesion holds, nor one on its lower
+// flank (x = 0) pushed up by more (output rows; a margin of 1e-3 of the force for the root's
+// location between rows). Fails without the rising-root lift-off (second cycle, 510-720 deg).
+TEST(LubricatedCycle, NoRingStaysSeatedWhileItsForcePullsItOff) {
+  const EngineCase e = lubricated();
+  CycleStepper stepper(e, result().chamber.trace);
+  const PackModel& m = stepper.model();
+  CycleStart start = stepper.cold_start();
+  for (int cycle = 1; cycle <= 3; ++cycle) {
+    const CycleResult r = stepper.run(start);
+    start = r.end;
+    for (std::size_t k = 0; k < m.rings().size(); ++k) {
+      if (!m.layout().has_motion(k)) continue;
+      const PackRing& pr = m.rings()[k];
+      const double Q_up = adhesion_force_N(pr.spec->adhesion_factor, pr.upper_film.wetted_area_m2);
+      const double Q_low =
+          adhesion_force_N(pr.spec->adhesion_factor, pr.lower_film.wetted_area_m2);
+      for (const CycleRow& row : r.rows) {
+        const RingState& s = row.rings[k];
+        const double F = s.axial_force_N, margin = 1e-3 * std::abs(F) + 1e-9;
+        if (s.position_m >= pr.clearance_m)
+          EXPECT_LE(-F, Q_up + margin) << cycle << " " << row.crank_angle_deg;
+        if (s.position_m <= 0.0)
+          EXPECT_LE(F, Q_low + margin) << cycle << " " << row.crank_angle_deg;
+      }
+    }
+  }
+}
+
 // Barrel top ring: thinnest at the dead centres, thickest near mid-stroke; the thinnest of all
 // near firing TDC (the gas load behind the ring is largest there).
 TEST(LubricatedCycle, TopRingFilmIsThinnestAtTheDeadCentres) {
