@@ -171,7 +171,11 @@ CycleResult run_cycles(const EngineCase& e, const CycleStart* warm) {
   CycleResult res;
   std::vector<double> changes;
   for (int cycle = 1; cycle <= e.cycle.max_cycles; ++cycle) {
-    res = stepper.run(start);
+    // A cold start's first cycle is never the answer (two at least): no output rows for it
+    // (the same integration; the rows' evaluations, with every ring's oil film, are a tenth of
+    // a lubricated cycle's cost).
+    const bool rows = warm || cycle > 1 || cycle == e.cycle.max_cycles;
+    res = stepper.run(start, rows);
     changes.push_back(res.cycle_change.front());
     start = res.end;
     res.cycles = cycle;

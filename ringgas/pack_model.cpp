@@ -125,7 +125,7 @@ bool PackModel::rhs(double t, const double* y, double* dydt) {
 }
 
 void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<double>* mdot,
-                         std::vector<RingState>* rs) {
+                         std::vector<RingState>* rs, bool motion_only) {
   const double theta = omega_ * t;
   boundary_p_[chamber_] = chamber_trace_.pressure_Pa(theta * 180.0 / kPi);
   boundary_p_[crankcase_] = e_.crankcase_pressure_Pa;
@@ -137,6 +137,7 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
   if (rs) rs->assign(rings_.size(), RingState{});
   std::vector<double> ring_force(rings_.size(), 0.0);
   for (std::size_t k = 0; k < rings_.size(); ++k) {
+    if (motion_only && !layout_.has_motion(k)) continue;
     const PackRing& pr = rings_[k];
     const RingInPack& r = *pr.spec;
     const double pa = p_[pr.above], pg = p_[pr.behind], pb = p_[pr.below];
@@ -238,7 +239,9 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
 }
 
 void PackModel::roots(double t, const double* y, double* g) {
-  evaluate(t, y, nullptr, nullptr, nullptr);
+  // Only the no-twist rings' forces enter g: CVODE evaluates g after every step, and the twist
+  // rings' oil films would cost two film solves each time (docs/lubrication.md "Cost").
+  evaluate(t, y, nullptr, nullptr, nullptr, true);
   for (std::size_t k = 0; k < rings_.size(); ++k) {
     double g0 = 1.0, g1 = 1.0;
     const PackRing& pr = rings_[k];

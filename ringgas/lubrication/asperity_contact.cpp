@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -170,11 +171,15 @@ AsperityLoad asperity_line_load(const AsperityParameters& a, const double* z, co
     if (derivative) f[2] = Fc(2, lam);
   };
   double l0 = h[0] / sig;
+  double l_flat = std::numeric_limits<double>::quiet_NaN(), F_flat = 0.0, F1_flat = 0.0;
   std::array<double, 5> f0{}, f1{};
   eval(l0, f0);
   for (int j = 0; j + 1 < nodes; ++j) {
     const double l1 = h[j + 1] / sig, L = z[j + 1] - z[j];
-    eval(l1, f1);
+    if (l1 == l0)
+      f1 = f0;
+    else
+      eval(l1, f1);
     const double dl = l1 - l0;
     if (l0 >= kLoadCutoff && l1 >= kLoadCutoff) {
       l0 = l1;
@@ -182,7 +187,17 @@ AsperityLoad asperity_line_load(const AsperityParameters& a, const double* z, co
       continue;
     }
     double I0, I1, D = 0.0;  // integral F_5/2 dz, integral (z - z_j) F_5/2 dz, integral F_3/2 dz
-    if (std::abs(dl) < 1e-3) {
+    if (dl == 0.0) {
+      // A constant gap (a flat land): one F_5/2, kept for the next segment of the same gap.
+      if (l0 != l_flat) {
+        l_flat = l0;
+        F_flat = Fc(2, l0);
+        F1_flat = derivative ? Fc(1, l0) : 0.0;
+      }
+      I0 = L * F_flat;
+      I1 = 0.5 * L * L * F_flat;
+      D = L * F1_flat;
+    } else if (std::abs(dl) < 1e-3) {
       // Simpson on the segment (the F are smooth; error ~ dl^4).
       const double lm = 0.5 * (l0 + l1);
       const double Fa = Fc(2, l0), Fm = Fc(2, lm), Fb = Fc(2, l1);

@@ -113,30 +113,43 @@ void ReynoldsFilm::set_gap(double h_min, double twist) {
     throw std::invalid_argument(
         "ReynoldsFilm::set_gap: need a finite twist and h_min, > 0 for smooth surfaces");
   const int m = 2 * n_ + 1;
-  // recess + twist (z - z0); the smallest value over the face, refined by the parabola through
-  // the smallest node and its neighbours (exact for a parabolic face).
-  int k_min = 0;
-  for (int k = 0; k < m; ++k) {
-    h_node_[k] = recess_node_[k] + twist * (z_node_[k] - z0_);
-    if (h_node_[k] < h_node_[k_min]) k_min = k;
-  }
-  double y_min = h_node_[k_min];
-  z_min_ = z_node_[k_min];
-  if (k_min > 0 && k_min < m - 1) {
-    // The parabola through the node and its neighbours (Newton form about the node).
-    const double y0 = h_node_[k_min - 1], y1 = h_node_[k_min], y2 = h_node_[k_min + 1];
-    const double d1 = z_node_[k_min] - z_node_[k_min - 1], d2 = z_node_[k_min + 1] - z_node_[k_min];
-    const double f01 = (y1 - y0) / d1, f12 = (y2 - y1) / d2, c = (f12 - f01) / (d1 + d2);
-    if (c > 0.0) {
-      const double slope = f01 + c * d1;
-      y_min = y1 - 0.25 * slope * slope / c;
-      z_min_ -= 0.5 * slope / c;
+  // recess + twist (z - z0) - its smallest value over the face, refined by the parabola
+  // through the smallest node and its neighbours (exact for a parabolic face); kept for the
+  // next call of the same twist (the cycle's rings keep theirs).
+  if (!(twist == twist_) || shape_.empty()) {
+    twist_ = twist;
+    shape_.resize(m);
+    int k_min = 0;
+    for (int k = 0; k < m; ++k) {
+      shape_[k] = recess_node_[k] + twist * (z_node_[k] - z0_);
+      if (shape_[k] < shape_[k_min]) k_min = k;
     }
+    double y_min = shape_[k_min];
+    shape_z_min_ = z_node_[k_min];
+    if (k_min > 0 && k_min < m - 1) {
+      // The parabola through the node and its neighbours (Newton form about the node).
+      const double y0 = shape_[k_min - 1], y1 = shape_[k_min], y2 = shape_[k_min + 1];
+      const double d1 = z_node_[k_min] - z_node_[k_min - 1],
+                   d2 = z_node_[k_min + 1] - z_node_[k_min];
+      const double f01 = (y1 - y0) / d1, f12 = (y2 - y1) / d2, c = (f12 - f01) / (d1 + d2);
+      if (c > 0.0) {
+        const double slope = f01 + c * d1;
+        y_min = y1 - 0.25 * slope * slope / c;
+        shape_z_min_ -= 0.5 * slope / c;
+      }
+    }
+    for (double& v : shape_) v -= y_min;
   }
+  z_min_ = shape_z_min_;
   h_min_ = h_min;
   gap_set_ = true;
   for (int k = 0; k < m; ++k) {
-    h_nom_[k] = h_min + (h_node_[k] - y_min);
+    h_nom_[k] = h_min + shape_[k];
+    if (k > 0 && h_nom_[k] == h_nom_[k - 1]) {  // a flat land: the same gap again
+      h_node_[k] = h_node_[k - 1];
+      dhT_node_[k] = dhT_node_[k - 1];
+      continue;
+    }
     const double lam = sigma_ > 0.0 ? h_nom_[k] / sigma_ : kInf;
     if (lam < -8.0) {
       h_node_[k] = average_gap_m(h_nom_[k], sigma_);

@@ -189,6 +189,9 @@ class ReynoldsFilm {
   double z0_ = 0.0, width_ = 0.0, dz_ = 0.0;  // dz_: the widest cell
   std::vector<double> z_node_, recess_node_, h_node_, h_nom_, dhT_node_;
   double h_min_ = 0.0, z_min_ = 0.0;
+  // The untwisted-or-twisted face shape above its minimum at the nodes, for twist_.
+  std::vector<double> shape_;
+  double twist_ = 0.0, shape_z_min_ = 0.0;
   bool gap_set_ = false;
   // Per solve (wet cells a_..b_; the rest dry).
   int a_ = 0, b_ = 0, cut_ = -1;

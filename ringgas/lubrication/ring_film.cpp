@@ -80,9 +80,12 @@ bool same_inputs(const RingFilmInputs& a, const RingFilmInputs& b) {
 }  // namespace
 
 RingFilmResult RingFilm::film_rates(const RingFilmInputs& in) {
-  // The same inputs as the last call (a finite-difference Jacobian column of a state this ring
-  // does not see, an output at a step's end): the same answer.
-  if (have_last_ && same_inputs(in, last_in_)) return last_out_;
+  // The same inputs as one of the last two calls (a finite-difference Jacobian column of a
+  // state this ring does not see, after one that it does): the same answer.
+  for (int j = 0; j < have_; ++j) {
+    const int i = (newest_ + 2 - j) % 2;
+    if (same_inputs(in, last_in_[i])) return last_out_[i];
+  }
   const double h = in.h_min_m, W = in.radial_load_N_per_m;
   if (!std::isfinite(h) || !std::isfinite(W))
     throw std::invalid_argument("film_rates: need a finite h_min and radial load");
@@ -96,9 +99,10 @@ RingFilmResult RingFilm::film_rates(const RingFilmInputs& in) {
   r.separation_damping_N_per_m = -c * std::max(s.squeeze_velocity_m_s, 0.0);
   r.relaxed = std::abs(r.separation_damping_N_per_m) > 0.01 * (std::abs(W) + 1.0);
   last_h_ = h;
-  last_in_ = in;
-  last_out_ = r;
-  have_last_ = true;
+  newest_ = have_ == 0 ? 0 : 1 - newest_;
+  have_ = std::min(have_ + 1, 2);
+  last_in_[newest_] = in;
+  last_out_[newest_] = r;
   return r;
 }
 
@@ -107,7 +111,7 @@ RingFilmResult RingFilm::solve_quasi_static(const RingFilmInputs& in) {
     throw std::invalid_argument("solve_ring_film: need a finite radial load and squeeze");
   const double sig = p_.asperity.sigma_m, W = in.radial_load_N_per_m;
   const FilmFlow f = flow(in);
-  have_last_ = false;  // film_() is moved below
+  have_ = 0;  // film_() is moved below
   RingFilmResult best;
   int its = 0;
   // Residual of the balance at x = asinh(h / sigma) (log-like for h >> sigma, and through

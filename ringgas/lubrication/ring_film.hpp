@@ -133,7 +133,7 @@ class RingFilm {
   RingFilm(const FaceProfile& profile, const RingFilmParameters& p);
 
   /// The state formulation: dh_min/dt that balances the load at the given h_min. A call with
-  /// the same inputs as the last returns the last result (no solve).
+  /// the same inputs as one of the last two returns its result (no solve).
   RingFilmResult film_rates(const RingFilmInputs& in);
   /// Quasi-static: h_min [in -3 sigma ... 1e4 sigma] at which the film with the given dh_min/dt
   /// and the asperities carry W (bracketing, then Illinois regula falsi on asinh(h_min /
@@ -155,9 +155,11 @@ class RingFilm {
   ReynoldsFilm film_;
   double last_h_ = 0.0;
   std::vector<double> shifted_;
-  bool have_last_ = false;  // film_rates() of the same inputs returns the last result
-  RingFilmInputs last_in_;
-  RingFilmResult last_out_;
+  // film_rates() of the same inputs as one of the last two calls returns its result (the
+  // Jacobian's columns alternate between the unperturbed inputs and a perturbed state).
+  int have_ = 0, newest_ = 0;
+  RingFilmInputs last_in_[2];
+  RingFilmResult last_out_[2];
 };
 
 /// film.film_rates(in).
