@@ -68,10 +68,12 @@
 // film ratios of ~3, Patir & Cheng 1978-79; left for later). With sigma = 0 the surfaces are
 // smooth (the closed-form tests) and h_min must be > 0.
 //
-// Performance: one object per ring keeps its grid, its sampled profile and its workspace (no
-// allocation per solve; not thread-safe per object). The active set of the last solve starts
-// the next one: 1.0-1.2 steps per call over a cycle; a RingFilm::film_rates() call with 40
-// cells costs ~1.5-2 us (bench/lubrication_bench.cpp).
+// Performance: one object per ring keeps its grid, its sampled profile, the face's shape for
+// the last twist and its workspace (no allocation per solve; not thread-safe per object). The
+// active set of the last solve starts the next one: 1.0-1.2 steps per call over a cycle; a
+// RingFilm::film_rates() call with 40 cells costs ~1.5-2 us (bench/lubrication_bench.cpp), a
+// solve inside the coupled cycle ~18,500 instructions at 32 cells (docs/lubrication.md
+// "Cost").
 #include <limits>
 #include <vector>
 

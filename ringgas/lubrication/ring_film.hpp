@@ -55,12 +55,13 @@
 // Each RingFilm keeps its grid and the last active set: one object per ring (not shared
 // between threads).
 //
-// Cells: 24 by default, chosen for the cycle's budget (lubrication on three rings may at most
-// double the converged cycle: ~55 ms over ~17,000 right-hand sides leaves ~1.1 us per film
-// solve; a call costs ~1.0-1.2 us at 24 cells, ~1.5-1.9 us at 40, ~3-3.5 us at 80,
-// bench/lubrication_bench.cpp). Over the shipped rings' cycle 24 cells keep the top ring's
-// minimum film and friction power within 1 % of 320 cells and the taper's friction power within
-// 4 % (40 cells: 0.5 % and 2 %). Against the closed forms (tests) the load errors are ~1.5e-2
+// Cells: 24 by default here, equal unless grid_reference_roughness > 0 (film_grid.hpp). The
+// cycle (pack_model.cpp) uses 32 graded cells, h_ref = 2 sigma: the oil ring's flat land at
+// h ~ sigma carries its load on the last ~10 um of its edge radii, which equal cells do not
+// resolve (docs/lubrication.md "Cells": friction power per ring within 0.1 %, 0.2 % and 2 % of
+// 192 cells). Over the shipped rings' driver cycle 24 equal cells keep the top ring's minimum
+// film and friction power within 1 % of 320 cells and the taper's friction power within 4 %
+// (40 cells: 0.5 % and 2 %). Against the closed forms (tests) the load errors are ~1.5e-2
 // (Half-Sommerfeld, tilted pad) and ~5e-3 (Reynolds) at 20 cells, 4e-3 and 4e-4 at 40: use 40
 // or more for studies of the film itself.
 #include <limits>
