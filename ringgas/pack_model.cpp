@@ -137,7 +137,8 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
   if (rs) rs->assign(rings_.size(), RingState{});
   std::vector<double> ring_force(rings_.size(), 0.0);
   for (std::size_t k = 0; k < rings_.size(); ++k) {
-    if (motion_only && !layout_.has_motion(k)) continue;
+    // roots(): a floating ring's g are its gaps to the flanks, a seated one's its force.
+    if (motion_only && (!layout_.has_motion(k) || seat_[k] == Seat::Floating)) continue;
     const PackRing& pr = rings_[k];
     const RingInPack& r = *pr.spec;
     const double pa = p_[pr.above], pg = p_[pr.behind], pb = p_[pr.below];
@@ -239,8 +240,8 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
 }
 
 void PackModel::roots(double t, const double* y, double* g) {
-  // Only the no-twist rings' forces enter g: CVODE evaluates g after every step, and the twist
-  // rings' oil films would cost two film solves each time (docs/lubrication.md "Cost").
+  // Only the seated no-twist rings' forces enter g: CVODE evaluates g after every step, and
+  // the other rings' oil films would cost a film solve each (docs/lubrication.md "Cost").
   evaluate(t, y, nullptr, nullptr, nullptr, true);
   for (std::size_t k = 0; k < rings_.size(); ++k) {
     double g0 = 1.0, g1 = 1.0;

@@ -109,8 +109,8 @@ class PackModel : public OdeSystem {
 
   /// Derivatives (if dydt), path flows [kg/s] (if mdot) and the rings' loads (if rs) at time t
   /// [s] after TDC of intake.
-  /// `motion_only`: only the no-twist rings' forces (what roots() needs: the twist rings, and
-  /// their oil films, are skipped).
+  /// `motion_only`: only the seated no-twist rings' forces (what roots() needs: the twist rings
+  /// and floating rings, and their oil films, are skipped).
   void evaluate(double t, const double* y, double* dydt, std::vector<double>* mdot,
                 std::vector<RingState>* rs, bool motion_only = false);
 

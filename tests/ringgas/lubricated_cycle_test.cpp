@@ -91,10 +91,12 @@ TEST(LubricatedCycle, NoRingStaysSeatedWhileItsForcePullsItOff) {
       for (const CycleRow& row : r.rows) {
         const RingState& s = row.rings[k];
         const double F = s.axial_force_N, margin = 1e-3 * std::abs(F) + 1e-9;
-        if (s.position_m >= pr.clearance_m)
+        if (s.position_m >= pr.clearance_m) {
           EXPECT_LE(-F, Q_up + margin) << cycle << " " << row.crank_angle_deg;
-        if (s.position_m <= 0.0)
+        }
+        if (s.position_m <= 0.0) {
           EXPECT_LE(F, Q_low + margin) << cycle << " " << row.crank_angle_deg;
+        }
       }
     }
   }

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "ringgas/lubrication/film_grid.hpp"
 #include "ringgas/lubrication/reynolds_film.hpp"
 
 namespace ringtwist::ringgas::lube {
@@ -193,6 +194,28 @@ TEST(ParabolicSlider, HalfSommerfeldLoadAndFrictionConvergeAtSecondOrder) {
     expect_second_order(load, 2e-3);
     expect_second_order(fr, 5e-4);
   }
+}
+
+// The graded grid (film_grid.hpp, h_ref = h0, half the cells even; finest cells around the
+// apex) keeps the second order: Half-Sommerfeld load and friction against the closed form,
+// every observed order in [1.8, 2.2].
+TEST(ParabolicSlider, GradedGridKeepsSecondOrder) {
+  const FaceProfile face = parabolic_face(kB, kX, kR, kKnots);
+  const double h0 = 1e-6;
+  const Reference ref = half_sommerfeld(h0);
+  const FilmFlow f = sliding(CavitationCondition::HalfSommerfeld);
+  const auto solve = [&](int n) {
+    ReynoldsFilm film(face, film_cell_faces(face, {.cells = n, .reference_film_m = h0}), 0.0);
+    film.set_gap(h0, 0.0);
+    return film.solve_with_squeeze(f, 0.0);
+  };
+  const Convergence load = converge([&](int n) { return solve(n).load_N_per_m; }, ref.load);
+  const Convergence fr =
+      converge([&](int n) { return solve(n).friction_N_per_m(); }, ref.friction);
+  print("  graded load", load);
+  print("  graded friction", fr);
+  expect_second_order(load, 2e-3);
+  expect_second_order(fr, 1e-3);
 }
 
 TEST(ParabolicSlider, ReynoldsLoadAndFrictionConvergeAtSecondOrder) {
