@@ -67,7 +67,7 @@ TEST(EngineCaseFile, LubricationTableIsReadInSi) {
   s +=
       "\n[lubrication]\nenabled = true\noil_grade = \"SAE 10W\"\nliner_temperature_K = [420, 380]\n"
       "ring_roughness_um = 0.25\nliner_roughness_um = 0.4\nliner_youngs_modulus_GPa = 120\n"
-      "boundary_friction = 0.12\ncells = 60\ncondition = \"half_sommerfeld\"\n"
+      "boundary_friction = 0.12\ncells = 60\ngrid = \"uniform\"\ncondition = \"half_sommerfeld\"\n"
       "supply_film_um = 5\n";
   const ringgas::EngineCase e = io::read_engine_case(write_case(s, "lube"));
   const auto& l = e.lubrication;
@@ -77,6 +77,9 @@ TEST(EngineCaseFile, LubricationTableIsReadInSi) {
   EXPECT_DOUBLE_EQ(l.liner_youngs_modulus_Pa, 120e9);
   EXPECT_DOUBLE_EQ(l.boundary_friction, 0.12);
   EXPECT_EQ(l.cells, 60);
+  EXPECT_FALSE(l.graded_grid);
+  EXPECT_TRUE(ringgas::LubricationCase{}.graded_grid);  // the default: graded, 32 cells
+  EXPECT_EQ(ringgas::LubricationCase{}.cells, 32);
   EXPECT_EQ(l.condition, ringgas::lube::CavitationCondition::HalfSommerfeld);
   EXPECT_DOUBLE_EQ(l.supply_film_m, 5e-6);
   const auto sae10 = ringgas::lube::vogel_constants(ringgas::lube::OilGrade::SAE10W);
@@ -92,6 +95,8 @@ TEST(EngineCaseFile, BadLubricationValuesNameTheField) {
        {std::pair{"ring_roughness_um = 50\n", "lubrication.ring_roughness_um"},
         std::pair{"oil_grade = \"SAE 99\"\n", "lubrication.oil_grade"},
         std::pair{"cells = 7.5\n", "lubrication.cells"},
+        std::pair{"cells = 193\n", "lubrication.cells"},
+        std::pair{"grid = \"fine\"\n", "lubrication.grid"},
         std::pair{"liner_temperature_K = [420]\n", "lubrication.liner_temperature_K"},
         std::pair{"liner_poisson_ratio = 0.7\n", "lubrication.liner_poisson_ratio"},
         std::pair{"oil_grade = \"SAE 30\"\nvogel_a_cP = 0.1\n", "lubrication.vogel_a_cP"},
