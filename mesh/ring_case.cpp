@@ -23,6 +23,40 @@ void check_grid(const std::vector<double>& g, const std::string& field) {
     if (i > 0) require(g[i] > g[i - 1], field, "grid values must increase strictly");
   }
 }
+void check_tilt_range(double tilt_rad, const char* field) {
+  require(std::abs(tilt_rad) < 0.05, field,
+          "must be within +- 2.86 deg (0.05 rad), got " +
+              number_text(tilt_rad * 180 / std::numbers::pi) + " deg");
+}
+
+/// The ring's axial play in the groove with tilted flanks: the flanks are planes through z = 0
+/// (lower) and z = H (upper) at the bore radius, tilted by their angles (> 0 raises the outer
+/// edge), and the section's four corners must fit between them for some axial position. Zero
+/// or less: the flanks converge to less than the ring's height where its corners are.
+void check_fits_tilted_groove(const RingCase& c, const CrossSection& cs) {
+  const GrooveGeometry& g = c.groove;
+  if (g.upper_flank_tilt_rad == 0.0 && g.lower_flank_tilt_rad == 0.0) return;
+  const double Rb = 0.5 * c.bore_diameter_m;
+  const double tan_u = std::tan(g.upper_flank_tilt_rad), tan_l = std::tan(g.lower_flank_tilt_rad);
+  double lowest_top = 1e300, highest_bottom = -1e300, r_min = 1e300;
+  for (const Point2& p : {cs.outer_top, cs.outer_bottom, cs.inner_top, cs.inner_bottom}) {
+    const double r = Rb - cs.liner_contact.x() + p.x();  // radius of the corner, installed
+    r_min = std::min(r_min, r);
+    lowest_top = std::min(lowest_top, g.height_m + tan_u * (r - Rb) - p.y());
+    highest_bottom = std::max(highest_bottom, tan_l * (r - Rb) - p.y());
+  }
+  const double play = lowest_top - highest_bottom;
+  if (play > 0.0) return;
+  const double deg = 180.0 / std::numbers::pi;
+  require(false, "groove.upper_flank_tilt_deg",
+          "with groove.upper_flank_tilt_deg = " + number_text(g.upper_flank_tilt_rad * deg) +
+              " and groove.lower_flank_tilt_deg = " + number_text(g.lower_flank_tilt_rad * deg) +
+              " the flanks close in toward the groove root: at the ring's corners (down to " +
+              number_text((Rb - r_min) * 1e3) + " mm inside the bore) the groove leaves " +
+              number_text(play * 1e6) + " um of axial play for the " +
+              number_text(cs.height_m * 1e3) + " mm ring in the " + number_text(g.height_m * 1e3) +
+              " mm groove; the tilts must leave positive play (the ring must fit)");
+}
 }  // namespace
 
 double side_clearance_m(const RingCase& c) {
@@ -39,7 +73,13 @@ void validate(const RingCase& c) {
     copy.section = SectionShape{};
     copy.section.radial_width_m = cs.radial_width_m;
     copy.section.height_m = cs.height_m;
+    copy.groove.upper_flank_tilt_rad = copy.groove.lower_flank_tilt_rad = 0.0;  // checked below
     validate(copy);
+    for (const auto& [tilt, field] :
+         {std::pair{c.groove.upper_flank_tilt_rad, "groove.upper_flank_tilt_deg"},
+          std::pair{c.groove.lower_flank_tilt_rad, "groove.lower_flank_tilt_deg"}})
+      check_tilt_range(tilt, field);
+    check_fits_tilted_groove(c, cs);
     return;
   }
   require(std::isfinite(c.bore_diameter_m) && c.bore_diameter_m >= kMinBore_m &&
@@ -76,9 +116,7 @@ void validate(const RingCase& c) {
   for (const auto& [tilt, field] :
        {std::pair{c.groove.upper_flank_tilt_rad, "groove.upper_flank_tilt_deg"},
         std::pair{c.groove.lower_flank_tilt_rad, "groove.lower_flank_tilt_deg"}})
-    require(std::abs(tilt) < 0.05, field,
-            "must be within +- 2.86 deg (0.05 rad), got " +
-                number_text(tilt * 180 / std::numbers::pi) + " deg");
+    check_tilt_range(tilt, field);
   require(
       c.end_gap_m >= 0 && c.end_gap_m < 0.05 * std::numbers::pi * c.bore_diameter_m,
       "ring.end_gap_mm",
@@ -119,11 +157,12 @@ void validate(const RingCase& c) {
           "must be in [1e6, 1e16], got " + number_text(o.contact_stiffness_N_per_m2));
   require(o.soft_support_force_N > 0 && o.soft_support_force_N <= 1.0, "model.soft_support_force_N",
           "must be in (0, 1] N, got " + number_text(o.soft_support_force_N));
-  make_cross_section(s);  // shape parameters (bevel sizes, barrel drop, ...)
+  const CrossSection cs = make_cross_section(s);  // shape parameters (bevel sizes, barrel drop, ...)
   require(!o.closed_ring || c.end_gap_m == 0.0, "model.closed_ring",
           "a closed ring needs ring.end_gap_mm = 0");
   check_grid(c.axial_force_grid_N, "areas.axial_force_N");
   check_grid(c.twisting_moment_grid_Nm, "areas.twisting_moment_Nm");
+  check_fits_tilted_groove(c, cs);
 }
 
 void set_default_grid(RingCase& c, int points) {

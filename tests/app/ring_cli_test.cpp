@@ -174,6 +174,10 @@ INSTANTIATE_TEST_SUITE_P(
             "1.5]]\nouter_top = 1\n"
             "outer_bottom = 2\ninner_top = 3\ninner_bottom = 0\nliner_contact_mm = [3.7, 0.75]",
             "ring.polygon.points_mm"},
+        BadInput{"flanks_closing_in_on_the_ring",
+                 "upper_flank_tilt_deg = 0.0\nlower_flank_tilt_deg = 0.0",
+                 "upper_flank_tilt_deg = 0.5\nlower_flank_tilt_deg = -0.5",
+                 "groove.upper_flank_tilt_deg"},
         BadInput{"bad_shape_name", "shape = \"barrel\"", "shape = \"round\"", "ring.face.shape"},
         BadInput{"toml_syntax", "poisson_ratio = 0.28", "poisson_ratio = = 0.28",
                  "TOML syntax error"},

@@ -40,5 +40,37 @@ TEST(ModelValidity, PenetrationGrowsWithTheLoadAndIsWarnedThenRefused) {
   }
 }
 
+// Flanks that close in toward the groove root (upper tilted down inward, lower up): a flat-faced
+// ring touches the bore with its outer corners, its inner corners lie one radial width b inside,
+// where the groove is H - (tan tau_u - tan tau_l) b high. Its axial play is that minus the
+// ring's height h; none left is a case error on the tilts, not a solve that sinks the corners.
+TEST(ModelValidity, FlanksClosingInOnTheRingAreACaseErrorOnTheTilts) {
+  RingCase c = test::top_ring();
+  c.section.face.shape = FaceShape::Flat;
+  const double b = c.section.radial_width_m, d = side_clearance_m(c);
+  // tan tau_u - tan tau_l = (d - play) / b, split evenly between the flanks.
+  const auto tilt_for_play = [&](double play_m) { return std::atan(0.5 * (d - play_m) / b); };
+  for (const double play : {0.25 * d, 1e-7}) {
+    c.groove.upper_flank_tilt_rad = tilt_for_play(play);
+    c.groove.lower_flank_tilt_rad = -tilt_for_play(play);
+    EXPECT_NO_THROW(validate(c)) << "play " << play;
+  }
+  RingModel fits(c);  // 0.1 um of play: the ring still sits in the groove
+  EXPECT_NO_THROW(fits.solve(0.0, 0.0));
+  c.groove.upper_flank_tilt_rad = tilt_for_play(-1e-7);
+  c.groove.lower_flank_tilt_rad = -tilt_for_play(-1e-7);
+  try {
+    validate(c);
+    ADD_FAILURE() << "a groove closing to 0.1 um less than the ring accepted";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.field(), "groove.upper_flank_tilt_deg");
+    EXPECT_NE(std::string(e.what()).find("-0.1 um of axial play"), std::string::npos) << e.what();
+  }
+  // Flanks opening toward the root leave the play at the bore, the side clearance: valid.
+  c.groove.upper_flank_tilt_rad = -0.04;
+  c.groove.lower_flank_tilt_rad = 0.04;
+  EXPECT_NO_THROW(validate(c));
+}
+
 }  // namespace
 }  // namespace ringtwist::mesh
