@@ -69,8 +69,16 @@ fea::Solution RingModel::run_rolling(const Eigen::VectorXd& load, const std::vec
   // linear model with the last corrections; it contracts by k / (k + the ring's own twist
   // stiffness) < 1. Converged when no correction moves by more than 1e-9 of the largest
   // rolling moment at a face end.
+  //
+  // The correction is discontinuous where a section's liner contact opens (its rolling
+  // spring is then cancelled): a section whose liner force sits at zero can open with the
+  // spring and close without it, step after step. A section whose liner contact has switched
+  // twice is held open from then on (no rolling moment: the moment is the liner force times
+  // the contact point's shift, and that force is zero at the switch), which ends the cycle.
   const int N = static_cast<int>(theta_.size());
   std::vector<double> c(N, 0.0), next(N, 0.0);
+  std::vector<char> was_open(N, 0), held_open(N, 0);
+  std::vector<int> switches(N, 0);
   double scale = 0.0;
   for (int i = 0; i < N; ++i)
     scale = std::max(scale, roll_k_[i] * std::max(std::abs(roll_lo_), std::abs(roll_hi_)));
@@ -79,7 +87,11 @@ fea::Solution RingModel::run_rolling(const Eigen::VectorXd& load, const std::vec
     double change = 0.0;
     for (int i = 0; i < N; ++i) {
       const double phi = -s.rotation(nodes_[i][0]).dot(e_t_[i]);
-      const double held = s.contact.active[liner_springs_[i]] ? std::clamp(phi, roll_lo_, roll_hi_) : 0.0;
+      const bool open = !s.contact.active[liner_springs_[i]];
+      if (outer > 1 && open != static_cast<bool>(was_open[i]) && ++switches[i] >= 2)
+        held_open[i] = 1;
+      was_open[i] = open;
+      const double held = open || held_open[i] ? 0.0 : std::clamp(phi, roll_lo_, roll_hi_);
       next[i] = roll_k_[i] * (phi - held);
       change = std::max(change, std::abs(next[i] - c[i]));
     }
@@ -358,7 +370,13 @@ RingPosition RingModel::solve(double F, double M, const std::vector<char>* start
     throw CaseError("load", "axial force and twisting moment must be finite");
   const Eigen::VectorXd f = base_load_ + F * unit_force_load_ + M * unit_moment_load_;
   int outer = 1;
-  const fea::Solution s = run_rolling(f, start ? start : &inserted_.active, outer);
+  fea::Solution s;
+  try {
+    s = run_rolling(f, start ? start : &inserted_.active, outer);
+  } catch (const fea::ContactError& e) {
+    throw fea::ContactError("load F = " + number_text(F) + " N, M = " + number_text(M) +
+                            " N m: " + e.what());
+  }
   last_u_ = s.displacement;
   RingPosition p = extract(s, F, M);
   p.rolling_iterations = outer;

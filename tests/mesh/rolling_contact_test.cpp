@@ -161,6 +161,37 @@ TEST(RollingContact, FlatAndTaperFacesAreUnchanged) {
   }
 }
 
+// A wide, stiff barrel ring in a groove with tilted flanks, wedged by a large moment: one
+// section's liner force sits at zero, and its liner contact opened with the rolling spring and
+// closed without it on every outer step (500 steps, then an error). Held open after two
+// switches, the loop settles, and the areas continue smoothly between neighbouring moments
+// (the section's rolling moment, its liner force times the shift, is zero there either way).
+TEST(RollingContact, ALinerContactAtItsThresholdDoesNotCycle) {
+  RingCase c = test::top_ring();
+  c.section.radial_width_m = 4.616e-3;
+  c.section.height_m = 1.892e-3;
+  c.section.face.barrel_apex_height_m = 0.75e-3;  // 0.196 mm below mid-height
+  c.end_gap_m = 0.0;
+  c.material.youngs_modulus_Pa = 1e11;
+  c.tangential_force_N = 28.26;
+  c.bore_diameter_m = 93.26e-3;
+  c.groove.height_m = 1.942e-3;
+  c.groove.root_diameter_m = 83.433e-3;
+  c.groove.upper_flank_tilt_rad = 0.18 * kPi / 180;
+  c.groove.lower_flank_tilt_rad = -0.03 * kPi / 180;
+  c.model.sections = 91;
+  c.model.gap_grading = 1.0;
+  c.model.rolling_contact = true;
+  RingModel m(c);
+  ASSERT_TRUE(m.rolling());
+  const RingPosition lo = m.solve(0.0, 1.98), mid = m.solve(0.0, 2.0), hi = m.solve(0.0, 2.02);
+  EXPECT_LE(mid.rolling_iterations, 10);
+  EXPECT_NEAR(mid.area_above_m2, 0.5 * (lo.area_above_m2 + hi.area_above_m2),
+              0.02 * std::abs(hi.area_above_m2 - lo.area_above_m2));
+  EXPECT_NEAR(mid.area_below_m2, 0.5 * (lo.area_below_m2 + hi.area_below_m2),
+              0.02 * std::abs(hi.area_below_m2 - lo.area_below_m2));
+}
+
 // The shipped barrel top ring, open, graded: every load case of its grid solves with the
 // rolling contact (no section reaches its face edge at 21 mrad, so one solve each) and a
 // chamfered barrel ring's seated static twist is smaller with it (rolling resists twist).
