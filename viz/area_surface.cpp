@@ -4,9 +4,9 @@
 
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
-#include <vtkCubeAxesActor.h>
 #include <vtkDoubleArray.h>
 #include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -18,8 +18,10 @@
 #include <vtkTextProperty.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
+#include "viz/axis_ticks.hpp"
 #include "viz/heat_map.hpp"
 #include "viz/labels.hpp"
 
@@ -29,7 +31,7 @@ namespace {
 // The surface on grid-index axes in a unit box (x: F index, y: M index, z: area), coloured
 // with the same viridis as the top view.
 void add_surface(vtkRenderer* ren, const std::vector<std::vector<double>>& A_mm2, double amin,
-                 double amax, const std::string& z_title, int font_px) {
+                 double amax) {
   const std::size_t nf = A_mm2.size(), nm = A_mm2.front().size();
   const double span = amax > amin ? amax - amin : 1.0;
   vtkNew<vtkPoints> pts;
@@ -69,36 +71,97 @@ void add_surface(vtkRenderer* ren, const std::vector<std::vector<double>>& A_mm2
   actor->GetProperty()->SetEdgeColor(0.25, 0.25, 0.25);
   actor->GetProperty()->SetLineWidth(0.5);
   ren->AddActor(actor);
-  vtkNew<vtkCubeAxesActor> axes;
-  axes->SetBounds(0, 1, 0, 1, 0, 0.6);
-  axes->SetZAxisRange(amin, amin + span);
-  axes->SetXTitle("F (grid index)");
-  axes->SetYTitle("M (grid index)");
-  axes->SetZTitle(z_title.c_str());
-  // The shape only: index numbers would read as forces, and the area's scale is the colour bar
-  // shared with the top view (the 3-D axes' own labels crowd in a half-width view).
-  axes->XAxisLabelVisibilityOff();
-  axes->YAxisLabelVisibilityOff();
-  axes->ZAxisLabelVisibilityOff();
-  axes->SetCamera(ren->GetActiveCamera());
-  axes->SetFlyModeToOuterEdges();
-  axes->SetScreenSize(font_px);
-  axes->SetLabelOffset(font_px);
-  axes->SetTitleOffset(1.5 * font_px);
-  for (int k = 0; k < 3; ++k) {
-    axes->GetTitleTextProperty(k)->SetColor(0, 0, 0);
-    axes->GetLabelTextProperty(k)->SetColor(0, 0, 0);
-  }
-  axes->GetXAxesLinesProperty()->SetColor(0, 0, 0);
-  axes->GetYAxesLinesProperty()->SetColor(0, 0, 0);
-  axes->GetZAxesLinesProperty()->SetColor(0, 0, 0);
-  ren->AddActor(axes);
   vtkCamera* cam = ren->GetActiveCamera();
   cam->SetFocalPoint(0.5, 0.5, 0.25);
   cam->SetPosition(2.3, -1.6, 1.9);
   cam->SetViewUp(0, 0, 1);
   ren->ResetCamera();
-  cam->Zoom(0.95);
+  cam->Zoom(0.85);  // room for the axes' labels
+}
+
+// Black line segments in 3-D (pairs of points).
+void add_segments(vtkRenderer* ren, const std::vector<std::array<double, 3>>& ends, double width) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  for (std::size_t k = 0; k + 1 < ends.size(); k += 2) {
+    const vtkIdType a = pts->InsertNextPoint(ends[k].data());
+    const vtkIdType b = pts->InsertNextPoint(ends[k + 1].data());
+    const vtkIdType ids[2] = {a, b};
+    lines->InsertNextCell(2, ids);
+  }
+  vtkNew<vtkPolyData> pd;
+  pd->SetPoints(pts);
+  pd->SetLines(lines);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(pd);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(kText[0], kText[1], kText[2]);
+  actor->GetProperty()->SetLineWidth(static_cast<float>(width));
+  actor->GetProperty()->LightingOff();
+  ren->AddActor(actor);
+}
+
+// Pixel position (from the viewport's bottom-left) of a world point seen by the renderer's
+// camera in a viewport of w x h pixels. Computed from the camera itself: before the first
+// render VTK's own WorldToDisplay still uses a default aspect ratio.
+struct Projector {
+  vtkRenderer* ren;
+  double w_px, h_px;
+  [[nodiscard]] std::array<double, 2> operator()(const std::array<double, 3>& p) const {
+    vtkMatrix4x4* m =
+        ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(w_px / h_px, -1.0, 1.0);
+    double in[4] = {p[0], p[1], p[2], 1.0}, out[4];
+    m->MultiplyPoint(in, out);
+    return {0.5 * (out[0] / out[3] + 1.0) * w_px, 0.5 * (out[1] / out[3] + 1.0) * h_px};
+  }
+};
+
+// The surface's three axes on the box's front edges, seen from the camera of add_surface:
+// F along the front (y = 0) edge, M along the right (x = 1) edge, the area up the front-left
+// corner; ticks at grid points labelled with their true values (F and M, as the top view) and
+// at round areas.
+void add_surface_axes(vtkRenderer* ren, const std::array<double, 2>& view_px,
+                      const std::vector<double>& F, const std::vector<double>& M, double amin,
+                      double span, const std::string& z_title, int font_px, LabelSet& labels) {
+  const Projector to_viewport_px{ren, view_px[0], view_px[1]};
+  const double zmax = 0.6, tick = 0.025;
+  const auto fx = [&](double i) { return F.size() > 1 ? i / static_cast<double>(F.size() - 1) : 0.5; };
+  const auto my = [&](double j) { return M.size() > 1 ? j / static_cast<double>(M.size() - 1) : 0.5; };
+  const std::vector<Tick> ft = index_axis_ticks(F, 5), mt = index_axis_ticks(M, 5);
+  const std::vector<Tick> zt = axis_ticks(amin, amin + span, 4, false);
+  std::vector<std::array<double, 3>> seg{{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 1, 0},
+                                         {0, 0, 0}, {0, 0, zmax}};
+  for (const Tick& t : ft) seg.insert(seg.end(), {{fx(t.value), 0, 0}, {fx(t.value), -tick, 0}});
+  for (const Tick& t : mt) seg.insert(seg.end(), {{1, my(t.value), 0}, {1 + tick, my(t.value), 0}});
+  const auto z_of = [&](double v) { return zmax * (v - amin) / span; };
+  for (const Tick& t : zt) seg.insert(seg.end(), {{0, 0, z_of(t.value)}, {-tick, -tick, z_of(t.value)}});
+  add_segments(ren, seg, 1.5);
+  const TextStyle right{font_px, false, Align::End, Align::Centre};
+  const TextStyle left{font_px, false, Align::Start, Align::Centre};
+  const TextStyle below{font_px, false, Align::Centre, Align::End};
+  for (const Tick& t : ft) {
+    const auto p = to_viewport_px({fx(t.value), -3 * tick, 0});
+    labels.add(ren, t.text, p[0], p[1], below);
+  }
+  for (const Tick& t : mt) {
+    const auto p = to_viewport_px({1 + 2 * tick, my(t.value), 0});
+    labels.add(ren, t.text, p[0], p[1], left);
+  }
+  for (const Tick& t : zt) {
+    const auto p = to_viewport_px({-2 * tick, -2 * tick, z_of(t.value)});
+    labels.add(ren, t.text, p[0], p[1], right);
+  }
+  const TextStyle title_below{font_px, false, Align::Centre, Align::End};
+  auto p = to_viewport_px({0.5, -10 * tick, 0});
+  labels.add(ren, "F (N)", p[0], p[1], title_below);
+  p = to_viewport_px({1 + 9 * tick, 0.5, 0});
+  labels.add(ren, "M (N m)", p[0], p[1], left);
+  // The area's title above its axis, kept inside the view (the axis stands near its left edge).
+  const TextStyle z_style{font_px, false, Align::Start, Align::Start};
+  p = to_viewport_px({0, 0, zmax});
+  const double x0 = std::max(4.0, p[0] - 0.5 * text_extent(z_title, z_style)[0]);
+  labels.add(ren, z_title, x0, p[1] + font_px, z_style);
 }
 }  // namespace
 
@@ -133,10 +196,13 @@ Image render_area_surface(const mesh::AreaMatrices& a, Flank which, const AreaSu
   labels.add(head, title, 0.5 * o.width, 0.5 * title_h, ts);
   const double split = 0.45;
   vtkRenderer* left = win.add_viewport(0, 0, split, 1 - tf);
-  add_surface(left, mm2, amin, amax, label, std::max(11, o.height / 75));
+  add_surface(left, mm2, amin, amax);
+  add_surface_axes(left, {split * o.width, (1 - tf) * o.height}, a.axial_force_N,
+                   a.twisting_moment_Nm, amin,
+                   amax > amin ? amax - amin : 1.0, label, std::max(11, o.height / 75), labels);
   {
     const int lw = static_cast<int>(std::lround(split * o.width));
-    const std::string note = "3-D view: F and M by grid index as in the top view; area as its colours";
+    const std::string note = "3-D view: F and M by grid index, as the top view";
     TextStyle ns{std::max(11, o.height / 70), false, Align::Start, Align::Start};
     ns.font_px = fitting_font(note, ns, lw - 12, 8);
     labels.add(left, note, 6, 6, ns);

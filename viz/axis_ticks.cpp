@@ -99,4 +99,16 @@ std::vector<Tick> axis_ticks(double lo, double hi, int max_ticks, bool log) {
   return linear_ticks(lo, hi, max_ticks);
 }
 
+std::vector<Tick> index_axis_ticks(const std::vector<double>& grid, int max_ticks) {
+  const int n = static_cast<int>(grid.size());
+  const int every = std::max(1, (n - 1 + max_ticks - 2) / std::max(1, max_ticks - 1));
+  std::vector<Tick> t;
+  for (int i = 0; i < n; i += every) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", std::abs(grid[i]) < 1e-12 ? 0.0 : grid[i]);
+    t.push_back({static_cast<double>(i), b});
+  }
+  return t;
+}
+
 }  // namespace ringtwist::viz

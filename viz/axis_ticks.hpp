@@ -16,6 +16,11 @@ struct Tick {
 /// many), else linear steps.
 std::vector<Tick> axis_ticks(double lo, double hi, int max_ticks, bool log);
 
+/// An axis by grid index (a graded grid drawn with every step alike): every k-th grid point,
+/// from the first, at its index, labelled with its true value (4 significant digits); at most
+/// max_ticks of them.
+std::vector<Tick> index_axis_ticks(const std::vector<double>& grid, int max_ticks);
+
 /// The range an axis gets for data in [lo, hi]: the data's own, widened only when it is a
 /// single value (by 10 % of it, or 1 for zero).
 void axis_range(double& lo, double& hi, bool log);

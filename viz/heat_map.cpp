@@ -28,12 +28,6 @@ constexpr double kViridis[5][3] = {{0.267, 0.005, 0.329},
                                    {0.369, 0.789, 0.383},
                                    {0.993, 0.906, 0.144}};
 
-std::string g4(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", std::abs(v) < 1e-12 ? 0.0 : v);
-  return b;
-}
-
 // Cell edges along one axis, in axis units (index or value).
 std::vector<double> edges(const std::vector<double>& g, bool by_index) {
   const std::size_t n = g.size();
@@ -53,12 +47,7 @@ std::vector<double> edges(const std::vector<double>& g, bool by_index) {
 // labelled with its true value.
 std::vector<Tick> ticks(const std::vector<double>& g, bool by_index, double lo, double hi,
                         int max_ticks) {
-  if (!by_index) return axis_ticks(lo, hi, max_ticks, false);
-  const int n = static_cast<int>(g.size());
-  const int every = std::max(1, (n - 1 + max_ticks - 2) / std::max(1, max_ticks - 1));
-  std::vector<Tick> t;
-  for (int i = 0; i < n; i += every) t.push_back({static_cast<double>(i), g4(g[i])});
-  return t;
+  return by_index ? index_axis_ticks(g, max_ticks) : axis_ticks(lo, hi, max_ticks, false);
 }
 
 }  // namespace

@@ -250,14 +250,17 @@ TEST(AreaPictures, BothRingsTopViewsAreLabelledAndTheColourBarSpansTheData) {
       expect_readable(info.labels, o.title);
       EXPECT_DOUBLE_EQ(info.colour_min_mm2, info.data_min_mm2);
       EXPECT_DOUBLE_EQ(info.colour_max_mm2, info.data_max_mm2);
-      // The force axis carries the grid's true end values.
-      int ends = 0;
+      // Both force axes, the top view's and the 3-D view's, carry the grid's true end value;
+      // the 3-D view's axes are titled.
+      int ends = 0, titles = 0;
       for (const TextBox& b : info.labels) {
         char t[32];
         std::snprintf(t, sizeof t, "%.4g", a.axial_force_N.front());
         ends += b.text == t;
+        titles += b.text == "F (N)" || b.text == "M (N m)";
       }
-      EXPECT_EQ(ends, 1) << name;
+      EXPECT_EQ(ends, 2) << name;
+      EXPECT_EQ(titles, 2) << name;
     }
   }
 }
