@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "common/number_text.hpp"
 #include "mesh/cross_section.hpp"
@@ -31,31 +32,60 @@ void check_tilt_range(double tilt_rad, const char* field) {
 
 /// The ring's axial play in the groove with tilted flanks: the flanks are planes through z = 0
 /// (lower) and z = H (upper) at the bore radius, tilted by their angles (> 0 raises the outer
-/// edge), and the section's four corners must fit between them for some axial position. Zero
-/// or less: the flanks converge to less than the ring's height where its corners are.
+/// edge). The section's four corners must fit between them for some axial position s and
+/// twist phi (a ring twists to follow flanks tilted alike): corner k at radial offset u_k from
+/// the centroid needs L_k <= s + phi u_k <= U_k. The play at a twist is min_k (U_k - phi u_k) -
+/// max_k (L_k - phi u_k), concave in phi; its largest value over the model's twists is taken
+/// at a crossing of two upper or two lower lines, or at an end. Zero or less: the flanks close
+/// in to less than the ring's height wherever it sits.
+double tilted_groove_play_m(const RingCase& c, const CrossSection& cs) {
+  const GrooveGeometry& g = c.groove;
+  const double Rb = 0.5 * c.bore_diameter_m;
+  const double tan_u = std::tan(g.upper_flank_tilt_rad), tan_l = std::tan(g.lower_flank_tilt_rad);
+  const Point2 corners[4] = {cs.outer_top, cs.outer_bottom, cs.inner_top, cs.inner_bottom};
+  const double x_mid = 0.5 * (cs.outer_top.x() + cs.inner_top.x());
+  double U[4], L[4], u[4];
+  for (int k = 0; k < 4; ++k) {
+    const Point2& p = corners[k];
+    const double r = Rb - cs.liner_contact.x() + p.x();  // radius of the corner, installed
+    u[k] = p.x() - x_mid;
+    U[k] = g.height_m + tan_u * (r - Rb) - p.y();
+    L[k] = tan_l * (r - Rb) - p.y();
+  }
+  const auto play = [&](double phi) {
+    double top = 1e300, bottom = -1e300;
+    for (int k = 0; k < 4; ++k) {
+      top = std::min(top, U[k] - phi * u[k]);
+      bottom = std::max(bottom, L[k] - phi * u[k]);
+    }
+    return top - bottom;
+  };
+  std::vector<double> candidates{-kMaxWedgeTwistRad, 0.0, kMaxWedgeTwistRad};
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (std::abs(u[i] - u[j]) > 1e-12)
+        for (const double* V : {U, L}) {
+          const double phi = (V[i] - V[j]) / (u[i] - u[j]);
+          if (std::abs(phi) <= kMaxWedgeTwistRad) candidates.push_back(phi);
+        }
+  double best = -1e300;
+  for (double phi : candidates) best = std::max(best, play(phi));
+  return best;
+}
+
 void check_fits_tilted_groove(const RingCase& c, const CrossSection& cs) {
   const GrooveGeometry& g = c.groove;
   if (g.upper_flank_tilt_rad == 0.0 && g.lower_flank_tilt_rad == 0.0) return;
-  const double Rb = 0.5 * c.bore_diameter_m;
-  const double tan_u = std::tan(g.upper_flank_tilt_rad), tan_l = std::tan(g.lower_flank_tilt_rad);
-  double lowest_top = 1e300, highest_bottom = -1e300, r_min = 1e300;
-  for (const Point2& p : {cs.outer_top, cs.outer_bottom, cs.inner_top, cs.inner_bottom}) {
-    const double r = Rb - cs.liner_contact.x() + p.x();  // radius of the corner, installed
-    r_min = std::min(r_min, r);
-    lowest_top = std::min(lowest_top, g.height_m + tan_u * (r - Rb) - p.y());
-    highest_bottom = std::max(highest_bottom, tan_l * (r - Rb) - p.y());
-  }
-  const double play = lowest_top - highest_bottom;
+  const double play = tilted_groove_play_m(c, cs);
   if (play > 0.0) return;
   const double deg = 180.0 / std::numbers::pi;
   require(false, "groove.upper_flank_tilt_deg",
           "with groove.upper_flank_tilt_deg = " + number_text(g.upper_flank_tilt_rad * deg) +
               " and groove.lower_flank_tilt_deg = " + number_text(g.lower_flank_tilt_rad * deg) +
-              " the flanks close in toward the groove root: at the ring's corners (down to " +
-              number_text((Rb - r_min) * 1e3) + " mm inside the bore) the groove leaves " +
-              number_text(play * 1e6) + " um of axial play for the " +
+              " the flanks close in toward the groove root: even twisted to follow them, the " +
               number_text(cs.height_m * 1e3) + " mm ring in the " + number_text(g.height_m * 1e3) +
-              " mm groove; the tilts must leave positive play (the ring must fit)");
+              " mm groove has at best " + number_text(play * 1e6) +
+              " um of axial play; the tilts must leave positive play (the ring must fit)");
 }
 }  // namespace
 

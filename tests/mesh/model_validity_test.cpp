@@ -4,6 +4,7 @@
 // area.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <string>
 
 #include "fea/error.hpp"
@@ -64,12 +65,19 @@ TEST(ModelValidity, FlanksClosingInOnTheRingAreACaseErrorOnTheTilts) {
     ADD_FAILURE() << "a groove closing to 0.1 um less than the ring accepted";
   } catch (const CaseError& e) {
     EXPECT_EQ(e.field(), "groove.upper_flank_tilt_deg");
-    EXPECT_NE(std::string(e.what()).find("-0.1 um of axial play"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("um of axial play"), std::string::npos) << e.what();
   }
   // Flanks opening toward the root leave the play at the bore, the side clearance: valid.
   c.groove.upper_flank_tilt_rad = -0.04;
   c.groove.lower_flank_tilt_rad = 0.04;
   EXPECT_NO_THROW(validate(c));
+  // Flanks tilted alike by 0.6 deg (a parallelogram groove): untwisted, the 3.7 mm wide ring
+  // would need tan(0.6 deg) x 3.7 mm = 39 um of the 30 um clearance; twisted with the flanks it
+  // fits, and the model seats it.
+  c.groove.upper_flank_tilt_rad = c.groove.lower_flank_tilt_rad = 0.6 * std::numbers::pi / 180;
+  EXPECT_NO_THROW(validate(c));
+  RingModel tilted(c);
+  EXPECT_NO_THROW(tilted.solve(-100.0, 0.0));
 }
 
 }  // namespace
