@@ -14,6 +14,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tests/ringgas/shipped_engine.hpp"
 
@@ -311,6 +312,94 @@ TEST(Deactivation, NetFlowCrossesZeroOnceNearTheSeedsAngle) {
   EXPECT_LT(std::abs(z.residual_net_kg), 0.05 * scale);
   std::printf("zero net flow at 1500 rpm: %.2f deg (seed 53 deg), %d evaluations\n", z.angle_deg,
               z.evaluations);
+}
+
+// An independent estimate of the slow transient's size, against which the seed's "< 7 % rise,
+// < 1.5 % fall over 500 cycles" (l. 714-724) is checked (docs/deactivation.md): the end gaps
+// of the three rings as orifices in series (isentropic nozzle flow, the case's K_c, air),
+// quasi-steady, no volume between them, between the crankcase and the chamber's isentrope,
+// integrated over the 720 deg cycle at 1500 rpm. With the chamber below the crankcase all cycle
+// (reference angle 0) the lands follow the chamber slowly and the gap-only path rules: the
+// pack's periodic inflow equals the estimate within 20 %. From 180 deg the lands fill during
+// each compression and give part back (their volumes buffer the peaks), so the pack passes less
+// than the quasi-steady series, but the same order: 40-100 % of it. The seed's figures allow
+// 13 ug in and 25 ug out per cycle; the pack moves 0.83 mg in and 2.8 mg out (64 and 110 times
+// more), the estimate 0.83 mg and 4.0 mg.
+namespace orifice_estimate {
+constexpr double kGamma = 1.4, kR = 287.0;
+double flow(double Cd, double A, double p_up, double p_down, double T) {
+  if (p_down >= p_up) return 0.0;
+  const double crit = std::pow(2.0 / (kGamma + 1.0), kGamma / (kGamma - 1.0));
+  const double r = std::max(p_down / p_up, crit);
+  return Cd * A * p_up / std::sqrt(kR * T) *
+         std::sqrt(2.0 * kGamma / (kGamma - 1.0) *
+                   (std::pow(r, 2.0 / kGamma) - std::pow(r, (kGamma + 1.0) / kGamma)));
+}
+// The pressure behind an orifice passing m from p_up (bisection on the subsonic branch); -1 if
+// m exceeds its choked flow.
+double pressure_behind(double Cd, double A, double p_up, double m, double T) {
+  const double p_crit = p_up * std::pow(2.0 / (kGamma + 1.0), kGamma / (kGamma - 1.0));
+  if (m > flow(Cd, A, p_up, p_crit, T)) return -1.0;
+  double lo = p_crit, hi = p_up;
+  for (int k = 0; k < 100; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (flow(Cd, A, p_up, mid, T) > m ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+// The steady flow through orifices in series (upstream first) from p_up to p_down.
+double series_flow(double Cd, const std::vector<double>& areas, double p_up, double p_down,
+                   double T) {
+  if (p_down >= p_up) return 0.0;
+  double lo = 0.0, hi = flow(Cd, *std::min_element(areas.begin(), areas.end()), p_up, 0.0, T);
+  for (int k = 0; k < 100; ++k) {
+    const double m = 0.5 * (lo + hi);
+    double p = p_up;
+    for (double A : areas)
+      if (p > 0.0) p = pressure_behind(Cd, A, p, m, T);
+    (p > p_down ? lo : hi) = m;
+  }
+  return 0.5 * (lo + hi);
+}
+}  // namespace orifice_estimate
+
+TEST(Deactivation, SlowTransientExchangeIsTheSizeTheEndGapsPass) {
+  const ringgas::EngineCase& e = shipped();
+  SlowTransientOptions o;
+  o.cycles = 1;
+  std::vector<SlowPoint> points;  // one run per angle: no bracket, so no root finding
+  for (double angle : {0.0, 180.0}) {
+    o.speeds = {{1500.0, {angle}}};
+    const SlowTransientResult r = run_slow_transient(e, o, {});
+    ASSERT_EQ(r.points.size(), 1u);
+    points.push_back(r.points.front());
+  }
+  std::vector<double> gaps;  // crankcase side first
+  for (auto it = e.rings.rbegin(); it != e.rings.rend(); ++it) gaps.push_back(it->end_gap_area_m2);
+  const double Cd = e.gas.discharge_coefficient, p_cc = e.crankcase_pressure_Pa;
+  const double dt_per_deg = 60.0 / 1500.0 / 360.0, step = 0.25;
+  for (const SlowPoint& p : points) {
+    ASSERT_TRUE(p.ok) << p.error;
+    double in = 0.0, out = 0.0;
+    for (double deg = 0.0; deg < 720.0; deg += step) {
+      const double pc = o.reference_pressure_Pa *
+                        std::pow(volume(e, p.reference_angle_deg) / volume(e, deg), o.gamma);
+      const std::vector<double> down(gaps.rbegin(), gaps.rend());
+      in += orifice_estimate::series_flow(Cd, gaps, p_cc, pc, e.crankcase_temperature_K) *
+            step * dt_per_deg;
+      out += orifice_estimate::series_flow(Cd, down, pc, p_cc, e.rings[0].land_below_temperature_K) *
+             step * dt_per_deg;
+    }
+    const double estimate = out - in, pack = p.periodic_net_kg;
+    std::printf("%3.0f deg: periodic net %.4g mg/cycle, quasi-steady end-gap estimate %.4g mg\n",
+                p.reference_angle_deg, pack * 1e6, estimate * 1e6);
+    if (p.reference_angle_deg == 0.0) {
+      EXPECT_NEAR(pack / estimate, 1.0, 0.2);
+    } else {
+      EXPECT_GT(pack / estimate, 0.4);
+      EXPECT_LT(pack / estimate, 1.0);
+    }
+  }
 }
 
 // --- the study's contract ----------------------------------------------------------------------
