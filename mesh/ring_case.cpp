@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "common/number_text.hpp"
 #include "mesh/cross_section.hpp"
@@ -23,6 +24,69 @@ void check_grid(const std::vector<double>& g, const std::string& field) {
     if (i > 0) require(g[i] > g[i - 1], field, "grid values must increase strictly");
   }
 }
+void check_tilt_range(double tilt_rad, const char* field) {
+  require(std::abs(tilt_rad) < 0.05, field,
+          "must be within +- 2.86 deg (0.05 rad), got " +
+              number_text(tilt_rad * 180 / std::numbers::pi) + " deg");
+}
+
+/// The ring's axial play in the groove with tilted flanks: the flanks are planes through z = 0
+/// (lower) and z = H (upper) at the bore radius, tilted by their angles (> 0 raises the outer
+/// edge). The section's four corners must fit between them for some axial position s and
+/// twist phi (a ring twists to follow flanks tilted alike): corner k at radial offset u_k from
+/// the centroid needs L_k <= s + phi u_k <= U_k. The play at a twist is min_k (U_k - phi u_k) -
+/// max_k (L_k - phi u_k), concave in phi; its largest value over the model's twists is taken
+/// at a crossing of two upper or two lower lines, or at an end. Zero or less: the flanks close
+/// in to less than the ring's height wherever it sits.
+double tilted_groove_play_m(const RingCase& c, const CrossSection& cs) {
+  const GrooveGeometry& g = c.groove;
+  const double Rb = 0.5 * c.bore_diameter_m;
+  const double tan_u = std::tan(g.upper_flank_tilt_rad), tan_l = std::tan(g.lower_flank_tilt_rad);
+  const Point2 corners[4] = {cs.outer_top, cs.outer_bottom, cs.inner_top, cs.inner_bottom};
+  const double x_mid = 0.5 * (cs.outer_top.x() + cs.inner_top.x());
+  double U[4], L[4], u[4];
+  for (int k = 0; k < 4; ++k) {
+    const Point2& p = corners[k];
+    const double r = Rb - cs.liner_contact.x() + p.x();  // radius of the corner, installed
+    u[k] = p.x() - x_mid;
+    U[k] = g.height_m + tan_u * (r - Rb) - p.y();
+    L[k] = tan_l * (r - Rb) - p.y();
+  }
+  const auto play = [&](double phi) {
+    double top = 1e300, bottom = -1e300;
+    for (int k = 0; k < 4; ++k) {
+      top = std::min(top, U[k] - phi * u[k]);
+      bottom = std::max(bottom, L[k] - phi * u[k]);
+    }
+    return top - bottom;
+  };
+  std::vector<double> candidates{-kMaxWedgeTwistRad, 0.0, kMaxWedgeTwistRad};
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (std::abs(u[i] - u[j]) > 1e-12)
+        for (const double* V : {U, L}) {
+          const double phi = (V[i] - V[j]) / (u[i] - u[j]);
+          if (std::abs(phi) <= kMaxWedgeTwistRad) candidates.push_back(phi);
+        }
+  double best = -1e300;
+  for (double phi : candidates) best = std::max(best, play(phi));
+  return best;
+}
+
+void check_fits_tilted_groove(const RingCase& c, const CrossSection& cs) {
+  const GrooveGeometry& g = c.groove;
+  if (g.upper_flank_tilt_rad == 0.0 && g.lower_flank_tilt_rad == 0.0) return;
+  const double play = tilted_groove_play_m(c, cs);
+  if (play > 0.0) return;
+  const double deg = 180.0 / std::numbers::pi;
+  require(false, "groove.upper_flank_tilt_deg",
+          "with groove.upper_flank_tilt_deg = " + number_text(g.upper_flank_tilt_rad * deg) +
+              " and groove.lower_flank_tilt_deg = " + number_text(g.lower_flank_tilt_rad * deg) +
+              " the flanks close in toward the groove root: even twisted to follow them, the " +
+              number_text(cs.height_m * 1e3) + " mm ring in the " + number_text(g.height_m * 1e3) +
+              " mm groove has at best " + number_text(play * 1e6) +
+              " um of axial play; the tilts must leave positive play (the ring must fit)");
+}
 }  // namespace
 
 double side_clearance_m(const RingCase& c) {
@@ -39,7 +103,13 @@ void validate(const RingCase& c) {
     copy.section = SectionShape{};
     copy.section.radial_width_m = cs.radial_width_m;
     copy.section.height_m = cs.height_m;
+    copy.groove.upper_flank_tilt_rad = copy.groove.lower_flank_tilt_rad = 0.0;  // checked below
     validate(copy);
+    for (const auto& [tilt, field] :
+         {std::pair{c.groove.upper_flank_tilt_rad, "groove.upper_flank_tilt_deg"},
+          std::pair{c.groove.lower_flank_tilt_rad, "groove.lower_flank_tilt_deg"}})
+      check_tilt_range(tilt, field);
+    check_fits_tilted_groove(c, cs);
     return;
   }
   require(std::isfinite(c.bore_diameter_m) && c.bore_diameter_m >= kMinBore_m &&
@@ -76,9 +146,7 @@ void validate(const RingCase& c) {
   for (const auto& [tilt, field] :
        {std::pair{c.groove.upper_flank_tilt_rad, "groove.upper_flank_tilt_deg"},
         std::pair{c.groove.lower_flank_tilt_rad, "groove.lower_flank_tilt_deg"}})
-    require(std::abs(tilt) < 0.05, field,
-            "must be within +- 2.86 deg (0.05 rad), got " +
-                number_text(tilt * 180 / std::numbers::pi) + " deg");
+    check_tilt_range(tilt, field);
   require(
       c.end_gap_m >= 0 && c.end_gap_m < 0.05 * std::numbers::pi * c.bore_diameter_m,
       "ring.end_gap_mm",
@@ -119,11 +187,12 @@ void validate(const RingCase& c) {
           "must be in [1e6, 1e16], got " + number_text(o.contact_stiffness_N_per_m2));
   require(o.soft_support_force_N > 0 && o.soft_support_force_N <= 1.0, "model.soft_support_force_N",
           "must be in (0, 1] N, got " + number_text(o.soft_support_force_N));
-  make_cross_section(s);  // shape parameters (bevel sizes, barrel drop, ...)
+  const CrossSection cs = make_cross_section(s);  // shape parameters (bevel sizes, barrel drop, ...)
   require(!o.closed_ring || c.end_gap_m == 0.0, "model.closed_ring",
           "a closed ring needs ring.end_gap_mm = 0");
   check_grid(c.axial_force_grid_N, "areas.axial_force_N");
   check_grid(c.twisting_moment_grid_Nm, "areas.twisting_moment_Nm");
+  check_fits_tilted_groove(c, cs);
 }
 
 void set_default_grid(RingCase& c, int points) {

@@ -4,6 +4,7 @@
 // area.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <string>
 
 #include "fea/error.hpp"
@@ -38,6 +39,45 @@ TEST(ModelValidity, PenetrationGrowsWithTheLoadAndIsWarnedThenRefused) {
     EXPECT_NE(std::string(e.what()).find("F = 1e+09 N"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("penalty contact"), std::string::npos) << e.what();
   }
+}
+
+// Flanks that close in toward the groove root (upper tilted down inward, lower up): a flat-faced
+// ring touches the bore with its outer corners, its inner corners lie one radial width b inside,
+// where the groove is H - (tan tau_u - tan tau_l) b high. Its axial play is that minus the
+// ring's height h; none left is a case error on the tilts, not a solve that sinks the corners.
+TEST(ModelValidity, FlanksClosingInOnTheRingAreACaseErrorOnTheTilts) {
+  RingCase c = test::top_ring();
+  c.section.face.shape = FaceShape::Flat;
+  const double b = c.section.radial_width_m, d = side_clearance_m(c);
+  // tan tau_u - tan tau_l = (d - play) / b, split evenly between the flanks.
+  const auto tilt_for_play = [&](double play_m) { return std::atan(0.5 * (d - play_m) / b); };
+  for (const double play : {0.25 * d, 1e-7}) {
+    c.groove.upper_flank_tilt_rad = tilt_for_play(play);
+    c.groove.lower_flank_tilt_rad = -tilt_for_play(play);
+    EXPECT_NO_THROW(validate(c)) << "play " << play;
+  }
+  RingModel fits(c);  // 0.1 um of play: the ring still sits in the groove
+  EXPECT_NO_THROW(fits.solve(0.0, 0.0));
+  c.groove.upper_flank_tilt_rad = tilt_for_play(-1e-7);
+  c.groove.lower_flank_tilt_rad = -tilt_for_play(-1e-7);
+  try {
+    validate(c);
+    ADD_FAILURE() << "a groove closing to 0.1 um less than the ring accepted";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.field(), "groove.upper_flank_tilt_deg");
+    EXPECT_NE(std::string(e.what()).find("um of axial play"), std::string::npos) << e.what();
+  }
+  // Flanks opening toward the root leave the play at the bore, the side clearance: valid.
+  c.groove.upper_flank_tilt_rad = -0.04;
+  c.groove.lower_flank_tilt_rad = 0.04;
+  EXPECT_NO_THROW(validate(c));
+  // Flanks tilted alike by 0.6 deg (a parallelogram groove): untwisted, the 3.7 mm wide ring
+  // would need tan(0.6 deg) x 3.7 mm = 39 um of the 30 um clearance; twisted with the flanks it
+  // fits, and the model seats it.
+  c.groove.upper_flank_tilt_rad = c.groove.lower_flank_tilt_rad = 0.6 * std::numbers::pi / 180;
+  EXPECT_NO_THROW(validate(c));
+  RingModel tilted(c);
+  EXPECT_NO_THROW(tilted.solve(-100.0, 0.0));
 }
 
 }  // namespace
