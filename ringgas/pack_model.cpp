@@ -14,6 +14,10 @@ namespace ringtwist::ringgas {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
+// The film's graded grid (film_grid.hpp, docs/lubrication.md "Cells"): h_ref = 2 sigma, half
+// of the cells even.
+constexpr double kGridReferenceRoughness = 2.0;
+constexpr double kGridUniformShare = 0.5;
 
 int vertex_index(const std::vector<mesh::Point2>& poly, const mesh::Point2& p) {
   for (std::size_t i = 0; i < poly.size(); ++i)
@@ -121,7 +125,7 @@ bool PackModel::rhs(double t, const double* y, double* dydt) {
 }
 
 void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<double>* mdot,
-                         std::vector<RingState>* rs) {
+                         std::vector<RingState>* rs, bool motion_only) {
   const double theta = omega_ * t;
   boundary_p_[chamber_] = chamber_trace_.pressure_Pa(theta * 180.0 / kPi);
   boundary_p_[crankcase_] = e_.crankcase_pressure_Pa;
@@ -133,6 +137,8 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
   if (rs) rs->assign(rings_.size(), RingState{});
   std::vector<double> ring_force(rings_.size(), 0.0);
   for (std::size_t k = 0; k < rings_.size(); ++k) {
+    // roots(): a floating ring's g are its gaps to the flanks, a seated one's its force.
+    if (motion_only && (!layout_.has_motion(k) || seat_[k] == Seat::Floating)) continue;
     const PackRing& pr = rings_[k];
     const RingInPack& r = *pr.spec;
     const double pa = p_[pr.above], pg = p_[pr.behind], pb = p_[pr.below];
@@ -234,7 +240,9 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
 }
 
 void PackModel::roots(double t, const double* y, double* g) {
-  evaluate(t, y, nullptr, nullptr, nullptr);
+  // Only the seated no-twist rings' forces enter g: CVODE evaluates g after every step, and
+  // the other rings' oil films would cost a film solve each (docs/lubrication.md "Cost").
+  evaluate(t, y, nullptr, nullptr, nullptr, true);
   for (std::size_t k = 0; k < rings_.size(); ++k) {
     double g0 = 1.0, g1 = 1.0;
     const PackRing& pr = rings_[k];
@@ -287,7 +295,13 @@ bool PackModel::on_roots(double t, std::vector<double>& y, const std::vector<int
       }
       impacts_.push_back(ev);
       changed = true;
-    } else if ((seat_[k] == Seat::Lower && F > Q_low) || (seat_[k] == Seat::Upper && -F > Q_up)) {
+    } else if ((seat_[k] == Seat::Lower && F > Q_low) || (seat_[k] == Seat::Upper && -F > Q_up) ||
+               fired[2 * k] > 0) {
+      // Lift-off (Eq. 15). CVODE reports a rising root where g = (force pulling away) -
+      // adhesion has turned >= 0; evaluated again here the force can fall a rounding short of
+      // the adhesion (the oil film's warm-started active set), and a ring left seated past its
+      // root would stay glued to the flank until the force turned back (the lubricated case's
+      // oil ring held 36 N on its upper flank for 200 deg): a rising root lifts off.
       seat_[k] = Seat::Floating;
       v = 0.0;
       changed = true;
@@ -340,6 +354,8 @@ void PackModel::set_geometry(PackRing& pr, std::size_t k) {
     const LubricationCase& lc = e_.lubrication;
     lube::RingFilmParameters fp;
     fp.cells = lc.cells;
+    fp.grid_reference_roughness = lc.graded_grid ? kGridReferenceRoughness : 0.0;
+    fp.grid_uniform_share = kGridUniformShare;
     fp.condition = lc.condition;
     fp.asperity.sigma_m = lube::combined_roughness_m(lc.ring_roughness_m, lc.liner_roughness_m);
     fp.asperity.contact_modulus_Pa =

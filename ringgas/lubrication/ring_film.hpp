@@ -55,12 +55,13 @@
 // Each RingFilm keeps its grid and the last active set: one object per ring (not shared
 // between threads).
 //
-// Cells: 24 by default, chosen for the cycle's budget (lubrication on three rings may at most
-// double the converged cycle: ~55 ms over ~17,000 right-hand sides leaves ~1.1 us per film
-// solve; a call costs ~1.0-1.2 us at 24 cells, ~1.5-1.9 us at 40, ~3-3.5 us at 80,
-// bench/lubrication_bench.cpp). Over the shipped rings' cycle 24 cells keep the top ring's
-// minimum film and friction power within 1 % of 320 cells and the taper's friction power within
-// 4 % (40 cells: 0.5 % and 2 %). Against the closed forms (tests) the load errors are ~1.5e-2
+// Cells: 24 by default here, equal unless grid_reference_roughness > 0 (film_grid.hpp). The
+// cycle (pack_model.cpp) uses 32 graded cells, h_ref = 2 sigma: the oil ring's flat land at
+// h ~ sigma carries its load on the last ~10 um of its edge radii, which equal cells do not
+// resolve (docs/lubrication.md "Cells": friction power per ring within 0.1 %, 0.2 % and 2 % of
+// 192 cells). Over the shipped rings' driver cycle 24 equal cells keep the top ring's minimum
+// film and friction power within 1 % of 320 cells and the taper's friction power within 4 %
+// (40 cells: 0.5 % and 2 %). Against the closed forms (tests) the load errors are ~1.5e-2
 // (Half-Sommerfeld, tilted pad) and ~5e-3 (Reynolds) at 20 cells, 4e-3 and 4e-4 at 40: use 40
 // or more for studies of the film itself.
 #include <limits>
@@ -68,12 +69,17 @@
 
 #include "ringgas/lubrication/asperity_contact.hpp"
 #include "ringgas/lubrication/face_profile.hpp"
+#include "ringgas/lubrication/film_grid.hpp"
 #include "ringgas/lubrication/reynolds_film.hpp"
 
 namespace ringtwist::ringgas::lube {
 
 struct RingFilmParameters {
   int cells = 24;  ///< finite volumes on the face (see "Cells" above)
+  /// The cells' grading (film_grid.hpp): h_ref = grid_reference_roughness x sigma (0, or
+  /// sigma = 0: equal cells) and the share of cells spread evenly.
+  double grid_reference_roughness = 0.0;
+  double grid_uniform_share = 0.5;
   CavitationCondition condition = CavitationCondition::Reynolds;
   AsperityParameters asperity;        ///< sigma, E*, f_b, ...
   double separation_time_s = 2.0e-6;  ///< tau of the separation damping (see above)
@@ -128,7 +134,7 @@ class RingFilm {
   RingFilm(const FaceProfile& profile, const RingFilmParameters& p);
 
   /// The state formulation: dh_min/dt that balances the load at the given h_min. A call with
-  /// the same inputs as the last returns the last result (no solve).
+  /// the same inputs as one of the last two returns its result (no solve).
   RingFilmResult film_rates(const RingFilmInputs& in);
   /// Quasi-static: h_min [in -3 sigma ... 1e4 sigma] at which the film with the given dh_min/dt
   /// and the asperities carry W (bracketing, then Illinois regula falsi on asinh(h_min /
@@ -150,9 +156,11 @@ class RingFilm {
   ReynoldsFilm film_;
   double last_h_ = 0.0;
   std::vector<double> shifted_;
-  bool have_last_ = false;  // film_rates() of the same inputs returns the last result
-  RingFilmInputs last_in_;
-  RingFilmResult last_out_;
+  // film_rates() of the same inputs as one of the last two calls returns its result (the
+  // Jacobian's columns alternate between the unperturbed inputs and a perturbed state).
+  int have_ = 0, newest_ = 0;
+  RingFilmInputs last_in_[2];
+  RingFilmResult last_out_[2];
 };
 
 /// film.film_rates(in).
