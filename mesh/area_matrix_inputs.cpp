@@ -26,7 +26,7 @@ std::vector<std::pair<std::string, std::string>> area_matrix_inputs(const RingCa
     poly.push_back(p.y());
   }
   const PolygonSection& pg = s.polygon;
-  return {{"section.radial_width_m", text(s.radial_width_m)},
+  std::vector<std::pair<std::string, std::string>> in = {{"section.radial_width_m", text(s.radial_width_m)},
           {"section.height_m", text(s.height_m)},
           {"section.face", text(static_cast<int>(s.face.shape))},
           {"section.taper_angle_rad", text(s.face.taper_angle_rad)},
@@ -62,6 +62,21 @@ std::vector<std::pair<std::string, std::string>> area_matrix_inputs(const RingCa
           {"model.closed_ring", text(o.closed_ring ? 1 : 0)},
           {"areas.axial_force_N", text(c.axial_force_grid_N)},
           {"areas.twisting_moment_Nm", text(c.twisting_moment_grid_Nm)}};
+  // Inputs added after files were written without them: listed only when not at their
+  // default (a round bore, the half ring), so that those files still match their rings.
+  const BoreDistortion& d = c.bore_distortion;
+  if (!d.harmonics.empty()) {
+    std::vector<double> terms;
+    for (const BoreHarmonic& h : d.harmonics)
+      terms.insert(terms.end(), {double(h.order), h.amplitude_m, h.phase_rad});
+    in.emplace_back("bore.distortion", text(terms));
+  }
+  if (!d.measured_angle_rad.empty()) {
+    in.emplace_back("bore.radius_angle_rad", text(d.measured_angle_rad));
+    in.emplace_back("bore.radius_deviation_m", text(d.measured_deviation_m));
+  }
+  if (o.whole_ring) in.emplace_back("model.whole_ring", "1");
+  return in;
 }
 
 std::string area_matrix_fingerprint(const RingCase& c) {

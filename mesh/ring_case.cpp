@@ -93,6 +93,10 @@ double side_clearance_m(const RingCase& c) {
   return c.groove.height_m - c.section.height_m;
 }
 
+bool models_whole_ring(const RingCase& c) {
+  return c.model.whole_ring || !bore_distortion_symmetric(c.bore_distortion);
+}
+
 void validate(const RingCase& c) {
   const SectionShape& s = c.section;
   if (!s.polygon.vertices.empty()) {
@@ -190,6 +194,12 @@ void validate(const RingCase& c) {
   const CrossSection cs = make_cross_section(s);  // shape parameters (bevel sizes, barrel drop, ...)
   require(!o.closed_ring || c.end_gap_m == 0.0, "model.closed_ring",
           "a closed ring needs ring.end_gap_mm = 0");
+  require(!(o.closed_ring && models_whole_ring(c)), "model.closed_ring",
+          "a closed ring is a half ring with mirror symmetry at both ends: it needs a bore "
+          "distortion even in theta (phases 0 or 180 deg) and model.whole_ring = false");
+  validate_bore_distortion(c.bore_distortion, o.sections,
+                           0.5 * (c.bore_diameter_m - 2.0 * s.radial_width_m -
+                                  c.groove.root_diameter_m));
   check_grid(c.axial_force_grid_N, "areas.axial_force_N");
   check_grid(c.twisting_moment_grid_Nm, "areas.twisting_moment_Nm");
   check_fits_tilted_groove(c, cs);

@@ -6,6 +6,7 @@
 
 #include "fea/material.hpp"
 #include "fea/model.hpp"
+#include "mesh/bore_distortion.hpp"
 #include "mesh/cross_section.hpp"
 
 namespace ringtwist::mesh {
@@ -51,6 +52,10 @@ struct RingModelOptions {
   double soft_support_force_N = 1.0e-3;
   /// Verification only: a closed ring (end gap must be 0), mirror symmetry at theta = pi too.
   bool closed_ring = false;
+  /// Model the whole ring (theta in [-theta_end, theta_end], no symmetry plane) even when the
+  /// bore distortion is even in theta (it always is modelled whole when it is not): a test of
+  /// the half ring, at twice the cost.
+  bool whole_ring = false;
   /// Verification only: solve with the general sparse StaticSolver (CHOLMOD) instead of the
   /// chain solver (fea/chain_contact_solver.hpp). Stiff-beam ties always use StaticSolver (the
   /// corners are then nodes of their own, not links of the chain).
@@ -63,6 +68,8 @@ struct RingCase {
   fea::Material material;
   double tangential_force_N = 0.0;  ///< ring tension F_t
   double bore_diameter_m = 0.0;
+  /// Deviation of the bore from round (empty: round); see mesh/bore_distortion.hpp.
+  BoreDistortion bore_distortion;
   double end_gap_m = 0.0;  ///< installed (closed) end gap
   GrooveGeometry groove;
   RingModelOptions model;
@@ -89,6 +96,10 @@ inline constexpr double kMaxWedgeTwistRad = 0.35;
 
 /// Side clearance d_gr = H - ring height [m].
 double side_clearance_m(const RingCase& c);
+
+/// Whether the ring is modelled whole (options.whole_ring, or a bore distortion that is not
+/// even in theta) rather than as the half ring with symmetry at theta = 0.
+bool models_whole_ring(const RingCase& c);
 
 /// Throws CaseError naming the field and the allowed range for physically invalid input:
 /// ring height >= groove height, a side clearance over kMaxWedgeTwistRad x the radial width,
