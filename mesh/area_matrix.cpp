@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "mesh/light_gap.hpp"
 #include "mesh/ring_model.hpp"
 
 namespace ringtwist::mesh {
@@ -14,6 +15,7 @@ namespace {
 void store(AreaMatrices& out, int i, int j, const RingPosition& p) {
   out.area_above_m2[i][j] = p.area_above_m2;
   out.area_below_m2[i][j] = p.area_below_m2;
+  out.area_face_m2[i][j] = p.area_face_m2;
   out.floating[i][j] = p.floating ? 1 : 0;
   out.penetration_m[i][j] = p.max_penetration_m;
 }
@@ -50,6 +52,7 @@ AreaMatrices compute_area_matrices(const RingCase& c, int threads, const Progres
   out.twisting_moment_Nm = c.twisting_moment_grid_Nm;
   out.area_above_m2.assign(nf, std::vector<double>(nm, 0.0));
   out.area_below_m2.assign(nf, std::vector<double>(nm, 0.0));
+  out.area_face_m2.assign(nf, std::vector<double>(nm, 0.0));
   out.floating.assign(nf, std::vector<char>(nm, 0));
   out.penetration_m.assign(nf, std::vector<double>(nm, 0.0));
   // The first model (built here: input errors surface single-threaded) gives the geometry facts
@@ -72,7 +75,13 @@ AreaMatrices compute_area_matrices(const RingCase& c, int threads, const Progres
       out.static_twist_theta_rad.push_back(seated.sections[i].theta_rad);
       out.static_twist_rad.push_back(seated.sections[i].twist_rad);
       out.static_twist_free_rad.push_back(first.inserted().sections[i].twist_rad);
+      out.bore_deviation_m.push_back(seated.sections[i].bore_deviation_m);
+      out.light_gap_m.push_back(seated.sections[i].light_gap_m);
     }
+    const LightGapSummary gap = summarise_light_gap(first, seated);
+    out.max_light_gap_m = gap.max_light_gap_m;
+    out.nonconforming_arc_rad = gap.nonconforming_arc_rad;
+    out.whole_ring = first.whole_ring();
   }
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = std::min(threads, nf);

@@ -21,6 +21,9 @@ struct AreaMatrices {
   std::vector<double> twisting_moment_Nm;
   std::vector<std::vector<double>> area_above_m2;  ///< [i][j]: force i, moment j
   std::vector<std::vector<double>> area_below_m2;
+  /// Face path (the light gap a distorted bore leaves between face and liner, times the arc,
+  /// whole ring) at (i, j); all 0 in a round bore. Read as zeros from files without it.
+  std::vector<std::vector<double>> area_face_m2;
   std::vector<std::vector<char>> floating;  ///< no flank contact at (i, j)
   /// Deepest corner sinking into a flank or the bore at (i, j) [m] (the penalty contact's
   /// error; RingModel refuses more than 10 % of the side clearance). Empty when read from a file.
@@ -36,6 +39,13 @@ struct AreaMatrices {
   /// Per section, theta in [0, theta_end] and the seated and free twists [rad]. Empty when
   /// read from a file without them.
   std::vector<double> static_twist_theta_rad, static_twist_rad, static_twist_free_rad;
+  /// The seated ring against its bore (docs/model.md, "Bore distortion"): per section the
+  /// bore's deviation from round and the light gap [m] (same theta as static_twist_theta_rad;
+  /// empty when read from a file without them), the largest gap and the arc where the face
+  /// fails to conform (light gap above kLightGapResolution_m, whole ring) [rad].
+  std::vector<double> bore_deviation_m, light_gap_m;
+  double max_light_gap_m = 0.0, nonconforming_arc_rad = 0.0;
+  bool whole_ring = false;  ///< the sections span the whole ring (theta < 0 too)
   long contact_iterations = 0;          ///< total over the sweep (the same for any thread count)
 };
 

@@ -7,6 +7,7 @@
 
 #include "common/number_text.hpp"
 #include "fea/error.hpp"
+#include "mesh/bore_distortion.hpp"
 #include "mesh/face_contact.hpp"
 
 namespace ringtwist::mesh {
@@ -134,8 +135,18 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
   z_bottom_ = 0.5 * d_gr;
   R_centroid_ = R_inner_ + pm.centroid.x();
   const RingModelOptions& o = c.model;
-  const int N = o.sections;
-  theta_ = graded_angles(N, kPi - c.end_gap_m / D, o.gap_grading);
+  whole_ = models_whole_ring(c);
+  mirror_ = whole_ ? 1.0 : 2.0;
+  // The whole ring: the half ring's sections mirrored to negative theta (the same grading
+  // toward both sides of the gap), 2 N - 1 sections.
+  const std::vector<double> half = graded_angles(o.sections, kPi - c.end_gap_m / D, o.gap_grading);
+  if (whole_) {
+    for (std::size_t k = half.size(); k-- > 1;) theta_.push_back(-half[k]);
+    theta_.insert(theta_.end(), half.begin(), half.end());
+  } else {
+    theta_ = half;
+  }
+  const int N = static_cast<int>(theta_.size());
   for (double t : theta_) {
     e_r_.push_back(e_r(t));
     e_t_.push_back(e_t(t));
@@ -181,13 +192,22 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
     for (int k = 1; k <= 4; ++k)
       m.add_rigid_tie(nodes_[i][0], nodes_[i][k], o.tie,
                       fea::StiffTieOptions{beam, c.material, o.tie_stiffness_factor});
-  // Symmetry at theta = 0 (e_theta = y, e_r = x).
-  std::vector<int> mirrored = {0};
-  if (o.closed_ring) mirrored.push_back(N - 1);
-  for (int end : mirrored) {
-    m.restrain(nodes_[end][0], fea::Dof::Uy);
-    m.restrain(nodes_[end][0], fea::Dof::Rx);
-    m.restrain(nodes_[end][0], fea::Dof::Rz);
+  // Symmetry at theta = 0 (e_theta = y, e_r = x). The whole ring has none; nothing holds its
+  // spin about the bore's axis (the liner and the flanks are frictionless), so the section at
+  // theta = 0 is held circumferentially (Uy): every other force on the ring (radial liner
+  // springs, axial flank springs and loads, self-balanced installation moments) has no moment
+  // about the axis, so this support carries no force.
+  const int middle = whole_ ? N / 2 : 0;
+  if (whole_) {
+    m.restrain(nodes_[middle][0], fea::Dof::Uy);
+  } else {
+    std::vector<int> mirrored = {0};
+    if (o.closed_ring) mirrored.push_back(N - 1);
+    for (int end : mirrored) {
+      m.restrain(nodes_[end][0], fea::Dof::Uy);
+      m.restrain(nodes_[end][0], fea::Dof::Rx);
+      m.restrain(nodes_[end][0], fea::Dof::Rz);
+    }
   }
 
   // Contact springs. Flank planes pass through z = 0 and z = H at the bore radius.
@@ -222,7 +242,9 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
     liner.direction = e_r(t);
     liner.offset_m = place(R_inner_, z_bottom_, section_.liner_contact, t) - m.node(nodes_[i][0]);
     liner.stiffness_N_per_m = kp * Rb * weight_[i];
-    liner.gap_m = 0.0;
+    // The bore's deviation from round: where it recedes the face must move out by delta to
+    // touch (docs/model.md, "Bore distortion").
+    liner.gap_m = bore_deviation_m(c.bore_distortion, t);
     liner_springs_.push_back(m.add_spring(liner));
     if (rolling_) {
       // Rolling: the liner force N at the rolled point z_a - rho phi has the twisting moment
@@ -245,18 +267,44 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
   // The radial translation along the plane of symmetry (x) is held by the liner alone: a soft
   // radial support at theta = 0, the axial one's stiffness for the whole ring, keeps the model
   // free of mechanisms when a ring of tiny tension leaves the bore (its force at insertion:
-  // the penalty's sinking, 1e-10 m, times 33 N/m on the shipped rings: 3e-9 N).
+  // the penalty's sinking, 1e-10 m, times 33 N/m on the shipped rings: 3e-9 N). In a distorted
+  // bore each soft radial support is anchored at the bore (its force k (u_r - delta)): a ring
+  // that follows the bore there does not feel it (anchored at the round bore it would pull by
+  // k delta, 3 mN at 100 um: 2 % of the liner force of a section). The whole ring has twice it
+  // at theta = 0 (the half ring's spring there stands for both halves) and, for its y motion
+  // (the spin being held at theta = 0, a rotation about the axial line through that
+  // section), half of it at each of the sections nearest theta = +-pi/2; the half ring in a
+  // distorted bore has the one at +pi/2 too, so that for an even distortion the whole ring is
+  // the half ring mirrored.
   {
-    fea::Spring radial;
-    radial.node = nodes_[0][0];
-    radial.direction = e_r(0.0);
-    radial.stiffness_N_per_m = o.soft_support_force_N / d_gr;
-    m.add_spring(radial);
+    const bool distorted = !c.bore_distortion.empty();
+    std::vector<std::pair<int, double>> supports = {{middle, (whole_ ? 2.0 : 1.0)}};
+    if (distorted || whole_)
+      for (double side : whole_ ? std::vector<double>{-1.0, 1.0} : std::vector<double>{1.0}) {
+        int nearest = 0;
+        for (int i = 1; i < N; ++i)
+          if (std::abs(theta_[i] - side * 0.5 * kPi) < std::abs(theta_[nearest] - side * 0.5 * kPi))
+            nearest = i;
+        supports.emplace_back(nearest, 0.5);
+      }
+    for (const auto& [i, share] : supports) {
+      fea::Spring radial;
+      radial.node = nodes_[i][0];
+      radial.direction = e_r(theta_[i]);
+      radial.stiffness_N_per_m = share * o.soft_support_force_N / d_gr;
+      m.add_spring(radial);
+      radial_anchor_.emplace_back(radial.node, radial.stiffness_N_per_m *
+                                                   bore_deviation_m(c.bore_distortion, theta_[i]) *
+                                                   radial.direction);
+    }
   }
 
   // Loads.
   const int ndof = m.dof_count();
   base_load_ = Eigen::VectorXd::Zero(ndof);
+  // The soft radial supports' anchors at the distorted bore (0 in a round bore).
+  for (const auto& [node, force] : radial_anchor_)
+    if (force.squaredNorm() != 0.0) base_load_.segment<3>(6 * node) += force;
   unit_force_load_ = Eigen::VectorXd::Zero(ndof);
   unit_moment_load_ = Eigen::VectorXd::Zero(ndof);
   const double Ft = c.tangential_force_N;
@@ -339,7 +387,7 @@ RingPosition RingModel::seat() {
   double line_stiffness_N_per_m = 0.0;
   for (std::size_t i = 0; i < theta_.size(); ++i)
     line_stiffness_N_per_m += fe_model().springs()[corner_springs_[i][seat_corner_[i]]].stiffness_N_per_m;
-  line_stiffness_N_per_m *= 2.0;  // both halves
+  line_stiffness_N_per_m *= mirror_;  // both halves
   double force = kSeatingSinkFraction * side_clearance() * line_stiffness_N_per_m;
   RingPosition p;
   for (int attempt = 0; attempt < kSeatingAttempts; ++attempt, force *= 10.0) {
@@ -417,7 +465,7 @@ RingPosition RingModel::extract(const fea::Solution& s, double F, double M) cons
   const double Rb = 0.5 * case_.bore_diameter_m;
   const fea::Model& m = fe_model();
   const int N = static_cast<int>(theta_.size());
-  double above = 0.0, below = 0.0;
+  double above = 0.0, below = 0.0, face = 0.0;
   for (int i = 0; i < N; ++i) {
     SectionPosition sp;
     sp.theta_rad = theta_[i];
@@ -447,10 +495,20 @@ RingPosition RingModel::extract(const fea::Solution& s, double F, double M) cons
     for (int k = 0; k < 4; ++k) {
       const int spring = corner_springs_[i][k];
       *forces[k] = s.contact.active[spring] ? s.spring_force_N[spring] : 0.0;
-      (k == 0 || k == 2 ? p.upper_flank_force_N : p.lower_flank_force_N) += 2.0 * *forces[k];
+      (k == 0 || k == 2 ? p.upper_flank_force_N : p.lower_flank_force_N) += mirror_ * *forces[k];
     }
-    p.liner_force_N += 2.0 * (s.contact.active[liner_springs_[i]] ? sp.liner_force_N : 0.0);
-    p.soft_support_force_N += 2.0 * s.spring_force_N[soft_springs_[i]];
+    p.liner_force_N += mirror_ * (s.contact.active[liner_springs_[i]] ? sp.liner_force_N : 0.0);
+    p.soft_support_force_N += mirror_ * s.spring_force_N[soft_springs_[i]];
+    // Light gap: the liner spring's opening, gap - (u + rotation x offset) . e_r, where open.
+    {
+      const fea::Spring& ls = m.springs()[liner_springs_[i]];
+      sp.bore_deviation_m = ls.gap_m;
+      sp.liner_contact = s.contact.active[liner_springs_[i]] != 0;
+      const double opening =
+          ls.gap_m - (s.translation(c) + s.rotation(c).cross(ls.offset_m)).dot(ls.direction);
+      sp.light_gap_m = sp.liner_contact ? 0.0 : std::max(opening, 0.0);
+      face += weight_[i] * Rb * std::max(sp.light_gap_m - kLightGapResolution_m, 0.0);
+    }
     sp.liner_contact_z_m =
         (rolling_ ? face_contact_point(face_, sp.twist_rad) : section_.liner_contact).y();
     // Throat per radian: the smaller of r x gap at the two corners of the flank (SPEC 3.6).
@@ -462,8 +520,9 @@ RingPosition RingModel::extract(const fea::Solution& s, double F, double M) cons
     below += weight_[i] * throat(1, 3);
     p.sections.push_back(sp);
   }
-  p.area_above_m2 = 2.0 * above;  // both halves of the ring
-  p.area_below_m2 = 2.0 * below;
+  p.area_above_m2 = mirror_ * above;  // both halves of the ring
+  p.area_below_m2 = mirror_ * below;
+  p.area_face_m2 = mirror_ * face;
   p.floating = p.flank_contacts == 0;
   return p;
 }
@@ -471,7 +530,7 @@ RingPosition RingModel::extract(const fea::Solution& s, double F, double M) cons
 double RingModel::mean_twist_rad(const RingPosition& p) const {
   double mean = 0.0;
   for (std::size_t i = 0; i < p.sections.size(); ++i) mean += weight_[i] * p.sections[i].twist_rad;
-  return mean / theta_end_rad();
+  return mean / ((whole_ ? 2.0 : 1.0) * theta_end_rad());
 }
 
 }  // namespace ringtwist::mesh

@@ -65,6 +65,12 @@ struct SectionPosition {
   /// Section z of the face point that touches the bore [m]: the barrel's rolled contact point
   /// (face_contact_point at this twist) with rolling contact, else the fixed contact point.
   double liner_contact_z_m = 0.0;
+  /// Bore distortion delta(theta) at this section: the bore radius minus D/2 [m] (0: round).
+  double bore_deviation_m = 0.0;
+  /// Radial light gap between the face's contact point and the liner [m]: >= 0, 0 where the
+  /// face touches (its penalty sinking, ~1e-10 m, is not a gap).
+  double light_gap_m = 0.0;
+  bool liner_contact = true;  ///< the face touches the bore here (liner spring closed)
 };
 
 struct RingPosition {
@@ -73,6 +79,9 @@ struct RingPosition {
   std::vector<SectionPosition> sections;
   double area_above_m2 = 0.0;  ///< gas-flow area over the upper flank, whole ring (SPEC 3.6)
   double area_below_m2 = 0.0;  ///< gas-flow area under the lower flank, whole ring
+  /// Gas-flow area of the face path, whole ring: the light gap beyond kLightGapResolution_m
+  /// times the bore's arc, integrated around the ring [m^2] (0 where the face conforms).
+  double area_face_m2 = 0.0;
   /// Contact forces, whole ring (both halves) [N]: on the upper and lower flank (normal to
   /// it), on the bore (radial), and the soft axial support's (positive: it pushes the ring
   /// down, i.e. the ring sits above its inserted height). For untilted flanks
@@ -105,6 +114,12 @@ inline constexpr double kPenetrationLimitFraction = 0.10;
 /// seats the line is used because where both lower corners touch (a flat section) the load at
 /// one corner tilts the section by about the sinking over the radial width (1e-6 x d_gr / b).
 inline constexpr double kSeatingSinkFraction = 1e-6;
+/// A light gap below this is no gas path, and the face counts as conforming there [m]: a slit
+/// much narrower than visible light's wavelength (0.4-0.7 um) passes no light in a
+/// light-tightness check, and it is below the roughness of a plateau-honed liner. The face path
+/// counts the gap beyond it (continuous in the gap). The open ring's free ends, which cannot
+/// bend to a distorted bore's curvature, lift by nanometres (docs/model.md).
+inline constexpr double kLightGapResolution_m = 0.1e-6;
 inline constexpr int kSeatingAttempts = 4;
 
 class RingModel {
@@ -151,6 +166,9 @@ class RingModel {
   [[nodiscard]] const std::vector<double>& theta() const { return theta_; }
   [[nodiscard]] const std::vector<double>& weights() const { return weight_; }
   [[nodiscard]] double theta_end_rad() const { return theta_.back(); }
+  /// Whether the sections span the whole ring, theta in [-theta_end, theta_end]
+  /// (models_whole_ring), not the half ring [0, theta_end] with symmetry at theta = 0.
+  [[nodiscard]] bool whole_ring() const { return whole_; }
   /// Mean twist of a position over the ring's circumference (its sections' twists weighted by
   /// their arc) [rad]; of inserted(): the static twist.
   [[nodiscard]] double mean_twist_rad(const RingPosition& p) const;
@@ -193,7 +211,12 @@ class RingModel {
   FaceContactProfile face_;
   bool rolling_ = false;
   std::vector<double> roll_k_;            ///< per section: rolling stiffness N_0 rho [N m/rad]
-  double roll_lo_ = 0.0, roll_hi_ = 0.0;  ///< twists at which the contact reaches the face ends  ///< per section: 1 (outer-bottom) or 3 (inner-bottom)
+  double roll_lo_ = 0.0, roll_hi_ = 0.0;  ///< twists at which the contact reaches the face ends
+  bool whole_ = false;
+  /// Soft radial supports: node and the preload k delta e_r that anchors it at the bore [N].
+  std::vector<std::pair<int, Eigen::Vector3d>> radial_anchor_;
+  /// Sums over the modelled sections times this are the whole ring's: 2 for the half ring.
+  double mirror_ = 2.0;
   double R_centroid_ = 0.0, R_inner_ = 0.0, z_bottom_ = 0.0;
   Eigen::VectorXd base_load_, unit_force_load_, unit_moment_load_;
   std::unique_ptr<fea::ChainContactSolver> chain_;  ///< exact ties (default)
