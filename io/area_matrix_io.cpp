@@ -25,6 +25,7 @@ std::string area_matrices_json(const mesh::AreaMatrices& a, const mesh::RingCase
   j["twisting_moment_Nm"] = a.twisting_moment_Nm;
   j["area_above_m2"] = a.area_above_m2;
   j["area_below_m2"] = a.area_below_m2;
+  j["area_face_m2"] = a.area_face_m2;
   nlohmann::json fl = nlohmann::json::array();
   for (const auto& row : a.floating) {
     nlohmann::json r = nlohmann::json::array();
@@ -43,6 +44,12 @@ std::string area_matrices_json(const mesh::AreaMatrices& a, const mesh::RingCase
   j["static_twist_theta_rad"] = a.static_twist_theta_rad;
   j["static_twist_rad"] = a.static_twist_rad;
   j["static_twist_free_rad"] = a.static_twist_free_rad;
+  // The seated ring against its bore: light gap per section and where the face is open.
+  j["whole_ring"] = a.whole_ring;
+  j["bore_deviation_m"] = a.bore_deviation_m;
+  j["light_gap_m"] = a.light_gap_m;
+  j["max_light_gap_m"] = a.max_light_gap_m;
+  j["nonconforming_arc_deg"] = a.nonconforming_arc_rad * 180.0 / 3.14159265358979323846;
   j["contact_iterations"] = a.contact_iterations;
   j["max_penetration_m"] = a.max_penetration_m;
   j["ring"] = {{"name", c.name},
@@ -61,12 +68,13 @@ std::string area_matrices_json(const mesh::AreaMatrices& a, const mesh::RingCase
 
 std::string area_matrices_csv(const mesh::AreaMatrices& a) {
   std::ostringstream s;
-  s << "axial_force_N,twisting_moment_Nm,area_above_m2,area_below_m2,floating\n";
-  char buf[160];
+  s << "axial_force_N,twisting_moment_Nm,area_above_m2,area_below_m2,area_face_m2,floating\n";
+  char buf[200];
   for (std::size_t i = 0; i < a.axial_force_N.size(); ++i)
     for (std::size_t k = 0; k < a.twisting_moment_Nm.size(); ++k) {
-      std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%.10g,%d\n", a.axial_force_N[i],
+      std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%.10g,%.10g,%d\n", a.axial_force_N[i],
                     a.twisting_moment_Nm[k], a.area_above_m2[i][k], a.area_below_m2[i][k],
+                    a.area_face_m2.empty() ? 0.0 : a.area_face_m2[i][k],
                     a.floating[i][k] ? 1 : 0);
       s << buf;
     }
@@ -85,6 +93,20 @@ mesh::AreaMatrices read_area_matrices_json(const std::string& file, AreaMatrixIn
     a.twisting_moment_Nm = need("twisting_moment_Nm").get<std::vector<double>>();
     a.area_above_m2 = need("area_above_m2").get<std::vector<std::vector<double>>>();
     a.area_below_m2 = need("area_below_m2").get<std::vector<std::vector<double>>>();
+    // Files written before the face path: a round bore's, zero.
+    if (j.contains("area_face_m2"))
+      a.area_face_m2 = j["area_face_m2"].get<std::vector<std::vector<double>>>();
+    else
+      a.area_face_m2.assign(a.area_below_m2.size(),
+                            std::vector<double>(a.area_below_m2.empty() ? 0 : a.area_below_m2[0].size(), 0.0));
+    if (j.contains("whole_ring")) a.whole_ring = j["whole_ring"].get<bool>();
+    for (auto [key, v] : {std::pair{"bore_deviation_m", &a.bore_deviation_m},
+                          std::pair{"light_gap_m", &a.light_gap_m}})
+      if (j.contains(key)) *v = j[key].get<std::vector<double>>();
+    if (j.contains("max_light_gap_m")) a.max_light_gap_m = j["max_light_gap_m"].get<double>();
+    if (j.contains("nonconforming_arc_deg"))
+      a.nonconforming_arc_rad =
+          j["nonconforming_arc_deg"].get<double>() * 3.14159265358979323846 / 180.0;
     a.side_clearance_m = need("side_clearance_m").get<double>();
     a.throat_circumference_m = need("throat_circumference_m").get<double>();
     if (j.contains("max_penetration_m")) a.max_penetration_m = j["max_penetration_m"].get<double>();
@@ -122,7 +144,7 @@ mesh::AreaMatrices read_area_matrices_json(const std::string& file, AreaMatrixIn
   }
   const std::size_t nf = a.axial_force_N.size(), nm = a.twisting_moment_Nm.size();
   if (nf < 2 || nm < 2) throw std::runtime_error(file + ": the grids need at least 2 points each");
-  for (const auto* m : {&a.area_above_m2, &a.area_below_m2}) {
+  for (const auto* m : {&a.area_above_m2, &a.area_below_m2, &a.area_face_m2}) {
     if (m->size() != nf)
       throw std::runtime_error(file + ": area matrix rows do not match axial_force_N");
     for (const auto& row : *m)
@@ -135,13 +157,19 @@ mesh::AreaMatrices read_area_matrices_json(const std::string& file, AreaMatrixIn
         throw std::runtime_error(file + ": " +
                                  (g == &a.axial_force_N ? "axial_force_N" : "twisting_moment_Nm") +
                                  " must be finite and strictly increasing");
-  for (const auto* m : {&a.area_above_m2, &a.area_below_m2})
+  for (const auto* m : {&a.area_above_m2, &a.area_below_m2, &a.area_face_m2})
     for (const auto& row : *m)
       for (double v : row)
         if (!std::isfinite(v) || v < 0.0)
           throw std::runtime_error(file + ": " +
-                                   (m == &a.area_above_m2 ? "area_above_m2" : "area_below_m2") +
+                                   (m == &a.area_above_m2   ? "area_above_m2"
+                                    : m == &a.area_below_m2 ? "area_below_m2"
+                                                            : "area_face_m2") +
                                    " has a negative or non-finite area");
+  if ((!a.bore_deviation_m.empty() && a.bore_deviation_m.size() != a.static_twist_theta_rad.size()) ||
+      (!a.light_gap_m.empty() && a.light_gap_m.size() != a.static_twist_theta_rad.size()))
+    throw std::runtime_error(file + ": bore_deviation_m and light_gap_m must have one value per "
+                                    "section of static_twist_theta_rad");
   a.floating.assign(nf, std::vector<char>(nm, 0));
   return a;
 }
@@ -155,6 +183,18 @@ void check_area_matrices_ring(const std::string& file, const AreaMatrixInputs& i
     if (in_file != value) {
       if (!differ.empty()) differ += "; ";
       differ += name + " " + in_file + " in the file, " + value + " in the ring case";
+    }
+  }
+  // Inputs listed only when not at their default (a distorted bore, the whole ring): a file
+  // that has them does not match a ring case without them.
+  const auto listed = mesh::area_matrix_inputs(c);
+  for (const auto& [name, value] : inputs) {
+    if (name.rfind("bore.", 0) != 0 && name != "model.whole_ring") continue;
+    bool found = false;
+    for (const auto& [n, v] : listed) found = found || n == name;
+    if (!found) {
+      if (!differ.empty()) differ += "; ";
+      differ += name + " " + value + " in the file, (absent) in the ring case";
     }
   }
   if (!differ.empty())

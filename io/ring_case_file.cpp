@@ -1,13 +1,16 @@
 #include "io/ring_case_file.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include "common/number_text.hpp"
+#include "io/bore_radius_csv.hpp"
 
 namespace ringtwist::io {
 
 namespace {
+namespace fs = std::filesystem;
 constexpr double kMm = 1e-3;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -97,6 +100,41 @@ void read_section(TableReader& ring, mesh::RingCase& c) {
   ring.reject_unknown();
 }
 
+// [[bore.distortion]] order, amplitude_um, phase_deg; bore.radius_csv (relative to the case).
+void read_bore_distortion(TableReader& bore, const std::string& file, mesh::BoreDistortion& d) {
+  for (TableReader& t : bore.table_array("distortion")) {
+    mesh::BoreHarmonic h;
+    const double k = t.number("order", "an integer in [0, " + std::to_string(mesh::kMaxBoreOrder) + "]");
+    if (!(k >= 0 && k <= mesh::kMaxBoreOrder) || std::floor(k) != k)
+      t.fail("order", "must be an integer in [0, " + std::to_string(mesh::kMaxBoreOrder) +
+                          "] (0: a uniformly larger bore, 2: oval, 3: trefoil, ...), got " +
+                          number_text(k));
+    h.order = static_cast<int>(k);
+    const double a = t.number("amplitude_um", "[0, " + number_text(mesh::kMaxBoreDeviation_m * 1e6) + "]");
+    if (!(a >= 0.0 && a <= mesh::kMaxBoreDeviation_m * 1e6))
+      t.fail("amplitude_um", "must be in [0, " + number_text(mesh::kMaxBoreDeviation_m * 1e6) +
+                                 "] um, got " + number_text(a) +
+                                 " (a negative amplitude is phase_deg + 180)");
+    h.amplitude_m = a * 1e-6;
+    if (auto ph = t.optional_number("phase_deg")) {
+      if (!(std::abs(*ph) <= 360.0))
+        t.fail("phase_deg", "must be in [-360, 360] deg, got " + number_text(*ph));
+      h.phase_rad = *ph * kDeg;
+    }
+    t.reject_unknown();
+    d.harmonics.push_back(h);
+  }
+  if (auto csv = bore.optional_string("radius_csv")) {
+    const fs::path p(*csv);
+    const std::string path = p.is_absolute() ? *csv : (fs::path(file).parent_path() / p).string();
+    try {
+      read_bore_radius_csv(path, d);
+    } catch (const std::runtime_error& e) {
+      bore.fail("radius_csv", e.what());
+    }
+  }
+}
+
 std::vector<double> read_grid(TableReader& areas, const std::string& key,
                               const std::vector<double>& fallback) {
   if (!areas.has(key)) return fallback;
@@ -138,6 +176,7 @@ mesh::RingCase read_ring_case_tables(TableReader& root, const toml::table& doc,
   ten.reject_unknown();
   TableReader bore = root.table("bore", true);
   c.bore_diameter_m = positive(bore, "diameter_mm", kMm);
+  read_bore_distortion(bore, file, c.bore_distortion);
   bore.reject_unknown();
   TableReader groove = root.table("groove", true);
   c.groove.height_m = positive(groove, "height_mm", kMm);
@@ -170,6 +209,7 @@ mesh::RingCase read_ring_case_tables(TableReader& root, const toml::table& doc,
   if (auto v = model.optional_bool("installation_bending")) o.installation_bending = *v;
   if (auto v = model.optional_bool("rolling_contact")) o.rolling_contact = *v;
   if (auto v = model.optional_number("soft_support_force_N")) o.soft_support_force_N = *v;
+  if (auto v = model.optional_bool("whole_ring")) o.whole_ring = *v;
   model.reject_unknown();
 
   mesh::RingCase defaults = c;  // bad geometry gives non-finite defaults, reported by validate()

@@ -133,6 +133,17 @@ TableReader TableReader::table(const std::string& key, bool required) {
   return TableReader(n->as_table(), file_, field(key));
 }
 
+std::vector<TableReader> TableReader::table_array(const std::string& key) {
+  const toml::node* n = node(key);
+  std::vector<TableReader> out;
+  if (!n) return out;
+  if (!n->is_array_of_tables()) fail(key, "must be an array of tables ([[" + field(key) + "]])");
+  const toml::array& a = *n->as_array();
+  for (std::size_t k = 0; k < a.size(); ++k)
+    out.emplace_back(a[k].as_table(), file_, field(key) + "[" + std::to_string(k) + "]");
+  return out;
+}
+
 void TableReader::reject_unknown() const {
   if (!table_) return;
   for (const auto& [k, v] : *table_) {

@@ -38,6 +38,8 @@ class TableReader {
   std::vector<std::vector<double>> number_pairs(const std::string& key);
   /// A sub-table (absent: a reader over nothing).
   TableReader table(const std::string& key, bool required);
+  /// An optional array of tables ([[key]] entries): one reader per entry, named key[0], ...
+  std::vector<TableReader> table_array(const std::string& key);
   /// Records a key as read (for values read by other means, e.g. arrays of tables).
   void mark_read(const std::string& key) { read_.insert(key); }
   /// Throws for keys of this table that were never read.
