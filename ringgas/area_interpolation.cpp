@@ -26,7 +26,9 @@ AreaTable::AreaTable(mesh::AreaMatrices m) : m_(std::move(m)) {
   const std::size_t nf = m_.axial_force_N.size(), nm = m_.twisting_moment_Nm.size();
   if (nf < 2 || nm < 2)
     throw std::invalid_argument("area matrices need at least 2 x 2 grid points");
-  for (const auto* a : {&m_.area_above_m2, &m_.area_below_m2}) {
+  // Matrices built without the face path (a round bore) have an empty area_face_m2.
+  for (const auto* a : {&m_.area_above_m2, &m_.area_below_m2, &m_.area_face_m2}) {
+    if (a == &m_.area_face_m2 && a->empty()) continue;
     if (a->size() != nf)
       throw std::invalid_argument("area matrix rows do not match the force grid");
     for (const auto& row : *a)
@@ -47,6 +49,7 @@ InterpolatedAreas AreaTable::lookup(double F, double M) const {
   };
   out.above_m2 = interp(m_.area_above_m2);
   out.below_m2 = interp(m_.area_below_m2);
+  if (!m_.area_face_m2.empty()) out.face_m2 = interp(m_.area_face_m2);
   return out;
 }
 

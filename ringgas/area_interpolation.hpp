@@ -12,6 +12,8 @@ namespace ringtwist::ringgas {
 struct InterpolatedAreas {
   double above_m2 = 0.0;
   double below_m2 = 0.0;
+  /// Face path: the light gap a distorted bore leaves (0 without area_face_m2, a round bore).
+  double face_m2 = 0.0;
   bool clamped = false;  ///< F or M was outside the grid
 };
 

@@ -195,11 +195,13 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
       st.area_above_m2 = (pr.clearance_m - xc) * pr.throat_top_m;
       st.area_below_m2 = xc * pr.throat_bottom_m;
       st.position_m = x;
+      if (r.areas) st.face_gap_area_m2 = std::max(r.areas->lookup(F, M).face_m2, 0.0);
     } else {
       const InterpolatedAreas a = r.areas->lookup(F, M);
       st.area_above_m2 = std::max(a.above_m2, 0.0);
       st.area_below_m2 = std::max(a.below_m2, 0.0);
       st.clamped = a.clamped;
+      st.face_gap_area_m2 = std::max(a.face_m2, 0.0);
       const double sum = st.area_above_m2 + st.area_below_m2;
       st.position_m = sum > 0 ? st.area_below_m2 / sum * pr.clearance_m : 0.5 * pr.clearance_m;
     }
@@ -216,7 +218,10 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
     area_[pr.path_upper] = st.area_above_m2;
     area_[pr.path_lower] = st.area_below_m2;
     area_[pr.path_gap] = r.end_gap_area_m2;
-    area_[pr.path_collapse] = st.collapse_area_m2;
+    // The face path across the ring (land above - land below): opened by collapse (Eq. 21)
+    // and by the light gap of a bore the ring does not follow. The two add: a collapsing ring
+    // moves inward from where the bore's distortion left it.
+    area_[pr.path_collapse] = st.collapse_area_m2 + st.face_gap_area_m2;
     ring_force[k] = F;
     if (rs) (*rs)[k] = st;
     if (dydt && moving) {

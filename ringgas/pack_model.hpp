@@ -54,6 +54,9 @@ struct RingState {
   double area_above_m2 = 0.0;
   double area_below_m2 = 0.0;
   double collapse_area_m2 = 0.0;
+  /// Face path's light gap in a distorted bore (area matrices' area_face_m2 at (F, M); 0 in a
+  /// round bore). The face path's area is collapse_area_m2 + face_gap_area_m2.
+  double face_gap_area_m2 = 0.0;
   bool clamped = false;  ///< (F, M) outside the area matrices
   double friction_N = 0.0;  ///< liner friction on the ring, up + (Eq. 12-13 or the film's)
   double sliding_velocity_m_s = 0.0;  ///< ring relative to the liner, up +
