@@ -1,17 +1,22 @@
 #include "app/ring_commands.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "app/areas_report.hpp"
 #include "app/progress_bar.hpp"
 #include "common/file_output.hpp"
 #include "io/area_matrix_io.hpp"
+#include "io/light_gap_csv.hpp"
 #include "io/ring_case_file.hpp"
 #include "io/ring_position_io.hpp"
 #include "mesh/area_matrix.hpp"
+#include "mesh/light_gap.hpp"
 #include "mesh/ring_model.hpp"
 #include "viz/area_surface.hpp"
 #include "viz/groove_snapshot.hpp"
@@ -63,6 +68,9 @@ void add_ring_commands(CLI::App& app, AreasOptions& a, PositionOptions& p, int& 
   pos->add_option("--vtk", p.vtk_path,
                   "Write the FE ring (nodes, beams, section outlines; displacement, twist, "
                   "contact) as a .vtu file");
+  pos->add_option("--light-gap-csv", p.light_gap_csv,
+                  "Write the radial light gap between face and bore per section as CSV "
+                  "(theta_deg, bore_deviation_um, light_gap_um, liner_contact)");
   add_size_option(pos, p.size);
   pos->callback([&p, &exit_code] { exit_code = run_position(p); });
 }
@@ -95,6 +103,10 @@ int run_areas(const AreasOptions& o) {
       out.add(dir / "report.html", areas_report_html(c, o.case_file, a, seconds, above, below));
   }
   if (o.vtk) out.add(dir / "areas.vts", viz::area_matrices_vts_text(a));
+  const bool distorted = !c.bore_distortion.empty();
+  if (distorted)
+    out.add(dir / "light_gap.csv",
+            io::light_gap_csv(a.static_twist_theta_rad, a.bore_deviation_m, a.light_gap_m));
   out.commit();
   std::printf("%s: %zu x %zu load cases in %.2f s (%ld contact iterations)\n", c.name.c_str(),
               a.axial_force_N.size(), a.twisting_moment_Nm.size(), seconds, a.contact_iterations);
@@ -115,6 +127,18 @@ int run_areas(const AreasOptions& o) {
                  "that fraction\n",
                  o.case_file.c_str(), a.max_penetration_m * 1e6,
                  100.0 * a.max_penetration_m / a.side_clearance_m);
+  if (distorted) {
+    double face_max = 0.0;
+    for (const auto& row : a.area_face_m2)
+      for (double v : row) face_max = std::max(face_max, v);
+    std::printf(
+        "distorted bore (%s ring modelled): seated, the largest light gap is %.4g um, the face "
+        "fails to conform (gap > %.2g um) over %.4g deg of the circumference; face path up to "
+        "%.4g mm^2 over the grid; wrote %s\n",
+        a.whole_ring ? "whole" : "half", a.max_light_gap_m * 1e6,
+        mesh::kLightGapResolution_m * 1e6, a.nonconforming_arc_rad * 180 / std::numbers::pi,
+        face_max * 1e6, (dir / "light_gap.csv").c_str());
+  }
   std::printf("wrote %s and %s\n", (dir / "areas.json").c_str(), (dir / "areas.csv").c_str());
   return 0;
 }
@@ -133,6 +157,16 @@ int run_position(const PositionOptions& o) {
       "contact forces (whole ring): upper flank %.6g N, lower flank %.6g N, liner %.6g N, soft "
       "support %.3g N\n",
       p.upper_flank_force_N, p.lower_flank_force_N, p.liner_force_N, p.soft_support_force_N);
+  const mesh::LightGapSummary gap = mesh::summarise_light_gap(model, p);
+  if (!c.bore_distortion.empty() || gap.open_arc_rad > 0.0)
+    std::printf(
+        "light gap (%s ring modelled): largest %.4g um at theta = %.4g deg; the face leaves the "
+        "bore over %.4g deg and fails to conform (gap > %.2g um) over %.4g deg; face path "
+        "%.6e m^2\n",
+        model.whole_ring() ? "whole" : "half", gap.max_light_gap_m * 1e6,
+        gap.theta_of_max_rad * 180 / std::numbers::pi, gap.open_arc_rad * 180 / std::numbers::pi,
+        mesh::kLightGapResolution_m * 1e6, gap.nonconforming_arc_rad * 180 / std::numbers::pi,
+        p.area_face_m2);
   for (const std::string& w : p.warnings)
     std::fprintf(stderr, "ringtwist: warning: %s: %s\n", o.case_file.c_str(), w.c_str());
   std::printf("%10s %12s %14s %14s %16s %16s %18s %18s\n", "theta_rad", "twist_rad",
@@ -143,7 +177,8 @@ int run_position(const PositionOptions& o) {
                 s.twist_rad, s.centroid_dr_m, s.centroid_dz_m, s.gap_outer_top_m, s.gap_inner_top_m,
                 s.gap_outer_bottom_m, s.gap_inner_bottom_m);
   OutputSet out;
-  if (!o.json_path.empty()) out.add(o.json_path, io::position_json(p).dump(1) + "\n");
+  if (!o.json_path.empty()) out.add(o.json_path, io::position_json(p, &gap).dump(1) + "\n");
+  if (!o.light_gap_csv.empty()) out.add(o.light_gap_csv, io::light_gap_csv(p));
   if (!o.png_dir.empty()) {
     const viz::SnapshotRing ring = viz::snapshot_ring(model, p);
     viz::SnapshotOptions so;

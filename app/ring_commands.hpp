@@ -25,6 +25,7 @@ struct PositionOptions {
   std::string json_path;
   std::string png_dir;   ///< DIR/groove.png (snapshot) and DIR/ring_3d.png
   std::string vtk_path;  ///< the ring as .vtu
+  std::string light_gap_csv;  ///< the light gap per section (io/light_gap_csv.hpp)
   PictureSize size;
 };
 

@@ -24,10 +24,12 @@ Image render_ring_3d(const SnapshotRing& ring, const RingViewOptions& o, RingVie
   const std::vector<mesh::SectionPosition>& sec = ring.position.sections;
   if (sec.size() < 2)
     throw std::invalid_argument("ring view: the position has fewer than 2 sections");
-  // Sections from -theta_end to theta_end (mirror image of the half ring: same twist).
+  // Sections from -theta_end to theta_end (mirror image of the half ring: same twist; a
+  // whole-ring model, whose first section lies at -theta_end, as it is).
   std::vector<const mesh::SectionPosition*> order;
   std::vector<double> theta;
-  for (std::size_t i = sec.size(); i-- > 1;) {
+  const bool half = sec.front().theta_rad >= 0.0;
+  for (std::size_t i = sec.size(); half && i-- > 1;) {
     order.push_back(&sec[i]);
     theta.push_back(-sec[i].theta_rad);
   }
