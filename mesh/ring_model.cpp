@@ -522,7 +522,11 @@ RingPosition RingModel::extract(const fea::Solution& s, double F, double M) cons
   }
   p.area_above_m2 = mirror_ * above;  // both halves of the ring
   p.area_below_m2 = mirror_ * below;
-  p.area_face_m2 = mirror_ * face;
+  // A round bore's face seals, as in the seed (a ring that leaves a round bore under gas load
+  // is the cycle's collapse, Eq. 21): its light gaps are reported, not a gas path. (The
+  // shipped second ring's tips lift by 0.14 um at its most wedged grid loads, F = -550 N,
+  // M = -1.1 N m: a face path of 9e-11 m^2 there otherwise.)
+  p.area_face_m2 = case_.bore_distortion.empty() ? 0.0 : mirror_ * face;
   p.floating = p.flank_contacts == 0;
   return p;
 }

@@ -80,7 +80,8 @@ struct RingPosition {
   double area_above_m2 = 0.0;  ///< gas-flow area over the upper flank, whole ring (SPEC 3.6)
   double area_below_m2 = 0.0;  ///< gas-flow area under the lower flank, whole ring
   /// Gas-flow area of the face path, whole ring: the light gap beyond kLightGapResolution_m
-  /// times the bore's arc, integrated around the ring [m^2] (0 where the face conforms).
+  /// times the bore's arc, integrated around the ring [m^2] (0 where the face conforms, and
+  /// in a round bore, whose face seals as in the seed: there the light gap is only reported).
   double area_face_m2 = 0.0;
   /// Contact forces, whole ring (both halves) [N]: on the upper and lower flank (normal to
   /// it), on the bore (radial), and the soft axial support's (positive: it pushes the ring

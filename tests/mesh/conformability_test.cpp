@@ -163,3 +163,16 @@ TEST(Conformability, OpenRingFollowsASmallOvality) {
                 g.open_arc_rad * 180 / std::numbers::pi);
   }
 }
+
+// A round bore's face seals (the seed's model; leaving a round bore under gas load is the
+// cycle's collapse): at the second ring's most wedged shipped-grid load its tips lift (a light
+// gap is reported) but there is no face path.
+TEST(Conformability, RoundBoreHasNoFacePath) {
+  mesh::RingModel m(test::second_ring());
+  const mesh::RingPosition p = m.solve(-550.0, -1.1);
+  const mesh::LightGapSummary g = mesh::summarise_light_gap(m, p);
+  std::printf("round bore, F = -550 N, M = -1.1 N m: largest light gap %.3g um at %.1f deg\n",
+              g.max_light_gap_m * 1e6, g.theta_of_max_rad * 180 / std::numbers::pi);
+  EXPECT_GT(g.max_light_gap_m, 0.0);
+  EXPECT_EQ(p.area_face_m2, 0.0);
+}
