@@ -58,6 +58,27 @@ BENCHMARK(BM_AreaMatrix41x41Reference)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// Bore distortion (docs/model.md): the shipped second ring's 41 x 41 matrices in an oval +
+// order-4 bore that it does not quite follow (even in theta), as the half ring (whole = 0) and
+// modelled whole (whole = 1: 2 N - 1 sections, what an odd distortion costs).
+void BM_AreaMatrix41x41DistortedBore(benchmark::State& st) {
+  mesh::RingCase c = shipped(true);
+  c.bore_distortion.harmonics = {{2, 20e-6, 0.0}, {4, 6e-6, 0.0}};
+  c.model.whole_ring = st.range(0) != 0;
+  long iterations = 0;
+  for (auto _ : st) {
+    const mesh::AreaMatrices a = mesh::compute_area_matrices(c, static_cast<int>(st.range(1)));
+    iterations = a.contact_iterations;
+    benchmark::DoNotOptimize(a.area_face_m2.data());
+  }
+  st.counters["contact_iterations"] = static_cast<double>(iterations);
+}
+BENCHMARK(BM_AreaMatrix41x41DistortedBore)
+    ->ArgsProduct({{0, 1}, {1, 2}})
+    ->ArgNames({"whole", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // Set-up as a command sees it: case file read -> model built and inserted, ready for the
 // first load case.
 void BM_CaseReadToInsertedModel(benchmark::State& st) {
