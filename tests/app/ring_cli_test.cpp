@@ -229,3 +229,73 @@ TEST(RingCli, MissingCaseFileFails) {
 }
 
 }  // namespace
+
+namespace {
+// The shipped top ring in a bore with an odd order-3 term of 25 um (beyond its conformability,
+// ~16 um closed-ring) and a measured table, on a 3 x 3 grid.
+fs::path distorted_case(const fs::path& dir) {
+  ringtwist::test::write_text(dir / "bore.csv",
+                              "angle_deg,radius_deviation_um\n0,1\n90,0\n180,1\n270,0\n360,1\n");
+  std::string text = ringtwist::test::read_text(edited_case(dir, "LINE:axial_force_N =", "axial_force_N = [-160.0, 0.0, 160.0]"));
+  ringtwist::test::replace_once(text, "diameter_mm = 90.2\n",
+                                "diameter_mm = 90.2\nradius_csv = \"bore.csv\"\n"
+                                "[[bore.distortion]]\norder = 3\namplitude_um = 25\n"
+                                "phase_deg = 30\n");
+  ringtwist::test::replace_once(text, "twisting_moment_Nm = [", "twisting_moment_Nm = [-0.1, 0, 0.1]\n#");
+  return ringtwist::test::write_text(dir / "case.toml", text);
+}
+}  // namespace
+
+// A distorted bore the ring cannot follow: areas.json has the face path and the seated light
+// gap, areas.csv its column, light_gap.csv the gap per section; position --json the gap per
+// section and its summary. The gap in the files is the model's own (whole ring: the odd term).
+TEST(RingCli, DistortedBoreReportsTheLightGapAndTheFacePath) {
+  const fs::path out = fresh_dir("bore_areas");
+  const fs::path dir = fresh_dir("bore_case");
+  const fs::path c = distorted_case(dir);
+  const CommandResult r = ringtwist::test::run_ringtwist("areas " + c.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("distorted bore (whole ring modelled)"), std::string::npos) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(ringtwist::test::read_text(out / "areas.json"));
+  EXPECT_TRUE(j["whole_ring"].get<bool>());
+  EXPECT_GT(j["area_face_m2"][1][1].get<double>(), 0.0);
+  EXPECT_GT(j["max_light_gap_m"].get<double>(), 1e-6);
+  EXPECT_GT(j["nonconforming_arc_deg"].get<double>(), 0.0);
+  EXPECT_EQ(j["light_gap_m"].size(), 2u * 181u - 1u);
+  EXPECT_NE(j["inputs"].dump().find("bore.distortion"), std::string::npos);
+  const std::string csv = ringtwist::test::read_text(out / "areas.csv");
+  EXPECT_EQ(csv.rfind("axial_force_N,twisting_moment_Nm,area_above_m2,area_below_m2,area_face_m2,floating", 0), 0u);
+  const std::string gap = ringtwist::test::read_text(out / "light_gap.csv");
+  EXPECT_EQ(gap.rfind("theta_deg,bore_deviation_um,light_gap_um,liner_contact\n", 0), 0u);
+  EXPECT_EQ(std::count(gap.begin(), gap.end(), '\n'), 1 + 2 * 181 - 1);
+
+  const CommandResult p = ringtwist::test::run_ringtwist("position " + c.string() + " --force 0 --moment 0 --json " +
+                              (out / "p.json").string() + " --light-gap-csv " +
+                              (out / "lg.csv").string());
+  ASSERT_EQ(p.status, 0) << p.output;
+  EXPECT_NE(p.output.find("light gap (whole ring modelled)"), std::string::npos) << p.output;
+  const nlohmann::json q = nlohmann::json::parse(ringtwist::test::read_text(out / "p.json"));
+  EXPECT_GT(q["area_face_m2"].get<double>(), 0.0);
+  EXPECT_GT(q["light_gap"]["nonconforming_arc_deg"].get<double>(), 0.0);
+  EXPECT_FALSE(q["light_gap"]["nonconforming_stretches_deg"].empty());
+  double largest = 0.0;
+  for (const auto& s : q["sections"]) largest = std::max(largest, s["light_gap_m"].get<double>());
+  EXPECT_EQ(largest, q["light_gap"]["max_light_gap_m"].get<double>());
+  EXPECT_TRUE(fs::exists(out / "lg.csv"));
+  fs::remove_all(out);
+  fs::remove_all(dir);
+}
+
+// Bad bore input from the command line: exit != 0, the error names file, line and field.
+TEST(RingCli, BadBoreDistortionIsACaseError) {
+  const fs::path dir = fresh_dir("bore_bad");
+  const fs::path c = edited_case(dir, "diameter_mm = 90.2\n",
+                                 "diameter_mm = 90.2\n[[bore.distortion]]\norder = 2\namplitude_um = -4\n");
+  const CommandResult r = ringtwist::test::run_ringtwist("position " + c.string() + " --force 0 --moment 0");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("case.toml:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bore.distortion[0].amplitude_um: must be in [0, 500] um"),
+            std::string::npos)
+      << r.output;
+  fs::remove_all(dir);
+}

@@ -231,6 +231,17 @@ TEST(AreaInterpolation, BilinearFunctionsAreReproducedAndClampingIsFlagged) {
   const InterpolatedAreas out = t.lookup(500.0, -3.0);
   EXPECT_TRUE(out.clamped);
   EXPECT_NEAR(out.above_m2, f(200, -1), 1e-18);
+  EXPECT_EQ(out.face_m2, 0.0);  // matrices without a face path (a round bore): none
+
+  // The face path's matrix (a distorted bore) is interpolated the same way.
+  m.area_face_m2 = m.area_below_m2;
+  for (auto& row : m.area_face_m2)
+    for (double& v : row) v *= 0.25;
+  const AreaTable face(m);
+  for (double F : {-55.0, 12.0})
+    for (double M : {-0.7, 1.3}) EXPECT_NEAR(face.lookup(F, M).face_m2, 0.5 * f(F, M), 1e-18);
+  m.area_face_m2.pop_back();
+  EXPECT_THROW(AreaTable{m}, std::invalid_argument);
 }
 
 }  // namespace
