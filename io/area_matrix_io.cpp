@@ -25,7 +25,12 @@ std::string area_matrices_json(const mesh::AreaMatrices& a, const mesh::RingCase
   j["twisting_moment_Nm"] = a.twisting_moment_Nm;
   j["area_above_m2"] = a.area_above_m2;
   j["area_below_m2"] = a.area_below_m2;
-  j["area_face_m2"] = a.area_face_m2;
+  // Matrices built without the face path (a round bore) are written with zeros.
+  j["area_face_m2"] = a.area_face_m2.empty()
+                          ? std::vector<std::vector<double>>(
+                                a.area_below_m2.size(),
+                                std::vector<double>(a.twisting_moment_Nm.size(), 0.0))
+                          : a.area_face_m2;
   nlohmann::json fl = nlohmann::json::array();
   for (const auto& row : a.floating) {
     nlohmann::json r = nlohmann::json::array();
