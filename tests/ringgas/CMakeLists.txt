@@ -15,3 +15,4 @@ ringtwist_test(ringgas_lubrication_reynolds_test lubrication_reynolds_test.cpp L
 ringtwist_test(ringgas_lubrication_ring_film_test lubrication_ring_film_test.cpp LIBS ringtwist::ringgas)
 ringtwist_test(ringgas_lubrication_film_cycle_test lubrication_film_cycle_test.cpp LIBS ringtwist::ringgas)
 ringtwist_test(ringgas_fast_serial_vector_test fast_serial_vector_test.cpp LIBS ringtwist::ringgas SUNDIALS::cvode_shared)
+ringtwist_test(ringgas_face_path_test face_path_test.cpp LIBS ringtwist::ringgas ringtwist::mesh)
