@@ -47,6 +47,17 @@ std::string areas_report_html(const mesh::RingCase& c, const std::string& case_f
         {"largest corner penetration [um]", g4(a.max_penetration_m * 1e6)},
         {"contact iterations", std::to_string(a.contact_iterations)},
         {"wall time [s]", g4(seconds)}}});
+  if (!c.bore_distortion.empty()) {
+    auto& rows = r.tables.back().rows;
+    const auto [face_lo, face_hi] = range_mm2(a.area_face_m2);
+    rows.insert(rows.end() - 1,
+                {{"bore", std::string("distorted (") + (a.whole_ring ? "whole" : "half") +
+                              " ring modelled)"},
+                 {"seated: largest light gap [um]", g4(a.max_light_gap_m * 1e6)},
+                 {"seated: arc failing to conform [deg]",
+                  g4(a.nonconforming_arc_rad * 180.0 / 3.14159265358979323846)},
+                 {"face path [mm^2]", g4(face_lo) + " ... " + g4(face_hi)}});
+  }
   if (a.max_penetration_m > mesh::kPenetrationWarningFraction * a.side_clearance_m)
     r.warnings.push_back("at the grid's largest loads corners sink " +
                          g4(a.max_penetration_m * 1e6) + " um into the flanks, " +

@@ -253,9 +253,13 @@ TEST(RingCli, DistortedBoreReportsTheLightGapAndTheFacePath) {
   const fs::path out = fresh_dir("bore_areas");
   const fs::path dir = fresh_dir("bore_case");
   const fs::path c = distorted_case(dir);
-  const CommandResult r = ringtwist::test::run_ringtwist("areas " + c.string() + " --out " + out.string());
+  const CommandResult r =
+      ringtwist::test::run_ringtwist("areas " + c.string() + " --out " + out.string() + " --report");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("distorted bore (whole ring modelled)"), std::string::npos) << r.output;
+  const std::string report = ringtwist::test::read_text(out / "report.html");
+  EXPECT_NE(report.find("seated: largest light gap [um]"), std::string::npos);
+  EXPECT_NE(report.find("face path [mm^2]"), std::string::npos);
   const nlohmann::json j = nlohmann::json::parse(ringtwist::test::read_text(out / "areas.json"));
   EXPECT_TRUE(j["whole_ring"].get<bool>());
   EXPECT_GT(j["area_face_m2"][1][1].get<double>(), 0.0);
