@@ -1,6 +1,7 @@
 #include "io/bore_radius_csv.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <stdexcept>
@@ -29,6 +30,15 @@ bool parse(const std::string& s, double& v) {
 }  // namespace
 
 void read_bore_radius_csv(const std::string& file, mesh::BoreDistortion& d) {
+  // A regular file of at most 8 MB (100,000 rows of two numbers fit in 4 MB): not a device or
+  // a directory, which would be read without end.
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw std::runtime_error(file + ": cannot open the bore radius table (bore.radius_csv): " +
+                             (std::filesystem::exists(file, ec) ? "not a regular file"
+                                                                : "no such file"));
+  if (std::filesystem::file_size(file, ec) > 8000000)
+    throw std::runtime_error(file + ": larger than 8 MB; a bore radius table is a few kB");
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file + ": cannot open the bore radius table (bore.radius_csv)");
   constexpr double kDeg = std::numbers::pi / 180.0;

@@ -124,5 +124,9 @@ TEST(RingCaseBore, BadTablesNameTheirLine) {
   e("", "", "no header");
   const std::string m = error_of("radius_csv = \"missing.csv\"\n");
   EXPECT_NE(m.find("case.toml:13: bore.radius_csv"), std::string::npos) << m;
-  EXPECT_NE(m.find("cannot open"), std::string::npos) << m;
+  EXPECT_NE(m.find("no such file"), std::string::npos) << m;
+  const std::string dev = error_of("radius_csv = \"/dev/zero\"\n");  // read without end
+  EXPECT_NE(dev.find("not a regular file"), std::string::npos) << dev;
+  const std::string dir = error_of("radius_csv = \".\"\n");
+  EXPECT_NE(dir.find("not a regular file"), std::string::npos) << dir;
 }
