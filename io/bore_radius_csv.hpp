@@ -15,7 +15,8 @@ namespace ringtwist::io {
 
 /// Reads the table into d.measured_* (SI). Throws std::runtime_error naming FILE:LINE for a
 /// missing or wrong header, a row that is not two finite numbers, angles outside [0, 360] or
-/// not increasing, a deviation beyond mesh::kMaxBoreDeviation_m, fewer than 3 rows, a table
+/// not increasing, a deviation beyond mesh::kMaxBoreDeviation_m, fewer than 3 rows, a file
+/// that is not regular or exceeds 8 MB, a table
 /// not running from 0 to 360 deg or whose 360 row does not repeat its 0 row.
 void read_bore_radius_csv(const std::string& file, mesh::BoreDistortion& d);
 
