@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "mesh/area_matrix.hpp"
 #include "mesh/light_gap.hpp"
 #include "mesh/ring_model.hpp"
 #include "tests/mesh/test_rings.hpp"
@@ -100,4 +101,22 @@ TEST(WholeRing, OddDistortionsGiveMirrorImages) {
   // The bore at each section is the one asked for.
   for (const mesh::SectionPosition& s : p.sections)
     EXPECT_NEAR(s.bore_deviation_m, 25e-6 * std::cos(3 * s.theta_rad - 40.0 * kPi / 180), 1e-18);
+}
+
+// The whole ring's matrices are the same bits for any thread count, as the half ring's
+// (mesh/area_matrix.hpp: a row's result depends on the row only), the face path included.
+TEST(WholeRing, AreaMatricesDoNotDependOnTheThreadCount) {
+  mesh::RingCase c = test::second_ring();
+  c.bore_distortion.harmonics = {{3, 25e-6, 40.0 * kPi / 180}};
+  c.axial_force_grid_N = {-50.0, 0.0, 20.0};
+  c.twisting_moment_grid_Nm = {-0.3, 0.0, 0.3};
+  const mesh::AreaMatrices one = mesh::compute_area_matrices(c, 1);
+  const mesh::AreaMatrices two = mesh::compute_area_matrices(c, 2);
+  EXPECT_TRUE(one.whole_ring);
+  EXPECT_EQ(one.area_above_m2, two.area_above_m2);
+  EXPECT_EQ(one.area_below_m2, two.area_below_m2);
+  EXPECT_EQ(one.area_face_m2, two.area_face_m2);
+  EXPECT_EQ(one.light_gap_m, two.light_gap_m);
+  EXPECT_GT(one.area_face_m2[1][1], 0.0);
+  EXPECT_EQ(one.light_gap_m.size(), 2 * 181u - 1);
 }
