@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "io/ring_case_file.hpp"
+#include "test_paths.hpp"
 
 using namespace ringtwist;
 namespace fs = std::filesystem;
@@ -129,4 +130,23 @@ TEST(RingCaseBore, BadTablesNameTheirLine) {
   EXPECT_NE(dev.find("not a regular file"), std::string::npos) << dev;
   const std::string dir = error_of("radius_csv = \".\"\n");
   EXPECT_NE(dir.find("not a regular file"), std::string::npos) << dir;
+}
+
+// The shipped example: the top ring with its measured table (37 rows, 0 to 360 deg) and an
+// ovality term; the table is not even in theta, so the ring is modelled whole. The table's
+// values are those of the three terms its header names, to its 3 decimals.
+TEST(RingCaseBore, ShippedExampleReads) {
+  const mesh::RingCase c =
+      io::read_ring_case(std::string(ringtwist::test::kCasesDir) + "/top_ring_distorted_bore.toml");
+  const mesh::BoreDistortion& d = c.bore_distortion;
+  ASSERT_EQ(d.measured_angle_rad.size(), 37u);
+  ASSERT_EQ(d.harmonics.size(), 1u);
+  EXPECT_TRUE(mesh::models_whole_ring(c));
+  constexpr double kDeg = std::numbers::pi / 180;
+  for (std::size_t i = 0; i < d.measured_angle_rad.size(); ++i) {
+    const double t = d.measured_angle_rad[i];
+    const double want = 6e-6 * std::cos(2 * t) + 2e-6 * std::cos(3 * t - 40 * kDeg) +
+                        1.5e-6 * std::cos(4 * t - 10 * kDeg);
+    EXPECT_NEAR(d.measured_deviation_m[i], want, 0.5e-9 + 1e-15) << i;
+  }
 }
