@@ -309,6 +309,8 @@ Solution ChainContactSolver::iterate(const Eigen::VectorXd& full_load,
       break;
     }
     visited.emplace_back(hash, active);
+    if (options_.one_front_per_step && windows && !one_at_a_time && !least_index)
+      keep_nearest_front(flips, worst, drops, active);
     if (least_index) {
       const int s = *std::min_element(flips.begin(), flips.end());
       flips.assign(1, s);
@@ -407,6 +409,38 @@ Solution ChainContactSolver::iterate(const Eigen::VectorXd& full_load,
   report.factorizations = static_cast<int>((blocks_factored + nb - 1) / nb);
   total_blocks_factored_ += blocks_factored;
   return finish(active, std::move(report));
+}
+
+void ChainContactSolver::keep_nearest_front(std::vector<int>& flips, int& worst, bool& drops,
+                                            const std::vector<char>& active) const {
+  std::vector<int> order = flips;
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return springs_[a].block < springs_[b].block; });
+  if (springs_[order.back()].block - springs_[order.front()].block <= kWindowSpan) return;
+  // Stretches of changes separated by more than a window's span; keep the one nearest the
+  // twist of the last factorisation (its refactorisation stays local).
+  const int twist = factor_.last_twist() >= 0 ? factor_.last_twist() : factor_.blocks() - 1;
+  std::size_t best_first = 0, best_last = 0;
+  int best_distance = -1;
+  for (std::size_t first = 0; first < order.size();) {
+    std::size_t last = first;
+    while (last + 1 < order.size() &&
+           springs_[order[last + 1]].block - springs_[order[last]].block <= kWindowSpan)
+      ++last;
+    const int lo = springs_[order[first]].block, hi = springs_[order[last]].block;
+    const int distance = twist < lo ? lo - twist : (twist > hi ? twist - hi : 0);
+    if (best_distance < 0 || distance < best_distance) {
+      best_distance = distance;
+      best_first = first;
+      best_last = last;
+    }
+    first = last + 1;
+  }
+  flips.assign(order.begin() + static_cast<long>(best_first),
+               order.begin() + static_cast<long>(best_last) + 1);
+  drops = false;
+  for (int s : flips) drops = drops || active[s];
+  if (std::find(flips.begin(), flips.end(), worst) == flips.end()) worst = flips.front();
 }
 
 double ChainContactSolver::refined_residual(int max_steps, bool canonical) {

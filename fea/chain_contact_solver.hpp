@@ -102,6 +102,10 @@ class ChainContactSolver {
   /// `max_steps` steps of iterative refinement (x += K^-1 (r - K x) with the same factor)
   /// while it exceeds kRefineAbove (chain_contact_solver.cpp).
   double refined_residual(int max_steps, bool canonical);
+  /// ContactOptions::one_front_per_step: reduces a step's changes `flips` to the stretch of the
+  /// chain nearest the factor's twist (worst and drops updated to match).
+  void keep_nearest_front(std::vector<int>& flips, int& worst, bool& drops,
+                          const std::vector<char>& active) const;
 
   Model model_;
   ContactOptions options_;

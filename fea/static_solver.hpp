@@ -38,6 +38,11 @@ struct ContactOptions {
   /// Auto lets CHOLMOD pick: simplicial for chain-like models such as the ring (cheap rank
   /// updates), supernodal (BLAS-3) for wide-front frames.
   CholmodFactor::Kind factor_kind = CholmodFactor::Kind::Auto;
+  /// ChainContactSolver only: when a step's changes fall in separate stretches of the chain
+  /// (contact fronts at both free ends of a whole ring), apply only the stretch nearest the
+  /// factor's twist and leave the others to later steps, so that each step refactorises near
+  /// one front instead of across the chain (the converged set and result are the same).
+  bool one_front_per_step = false;
 };
 
 struct ContactReport {

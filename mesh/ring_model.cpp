@@ -339,6 +339,9 @@ void RingModel::build(const RingCase& c, const RingSectionProperties* properties
   double k_max = 0.0;
   for (const fea::Spring& sp : m.springs()) k_max = std::max(k_max, sp.stiffness_N_per_m);
   contact.penetration_tolerance_m = 1e-3 * o.soft_support_force_N / k_max;
+  // The whole ring's chain has a free end on each side of the gap and a contact front near
+  // each: one front per step keeps each step's refactorisation near one end.
+  contact.one_front_per_step = whole_;
   if (o.reference_solver || o.tie != fea::TieMethod::ExactConstraint)
     reference_ = std::make_unique<fea::StaticSolver>(std::move(m), contact);
   else
