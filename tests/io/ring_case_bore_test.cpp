@@ -14,7 +14,12 @@ using namespace ringtwist;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kDir = fs::temp_directory_path() / "ringtwist_bore_case_test";
+// One directory per test: ctest runs the tests of this file in parallel processes.
+fs::path test_dir() {
+  return fs::temp_directory_path() /
+         ("ringtwist_bore_case_test_" +
+          std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+}
 
 // The shipped top ring, its bore section replaced by `bore` (lines 11 on).
 std::string case_text(const std::string& bore) {
@@ -28,8 +33,8 @@ std::string case_text(const std::string& bore) {
 }
 
 fs::path write(const std::string& name, const std::string& text) {
-  fs::create_directories(kDir);
-  const fs::path p = kDir / name;
+  fs::create_directories(test_dir());
+  const fs::path p = test_dir() / name;
   std::ofstream(p) << text;
   return p;
 }
@@ -48,7 +53,7 @@ std::string error_of(const std::string& bore, const std::string& csv = "") {
 void expect_error(const std::string& bore, const std::string& where, const std::string& what,
                   const std::string& csv = "") {
   const std::string e = error_of(bore, csv);
-  const std::string file = (kDir / "case.toml").string();
+  const std::string file = (test_dir() / "case.toml").string();
   EXPECT_NE(e.find(file + ":" + where), std::string::npos) << e;
   EXPECT_NE(e.find(what), std::string::npos) << e;
 }
