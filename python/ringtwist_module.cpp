@@ -120,11 +120,22 @@ py::dict section_properties(const mesh::RingCase& c) {
 py::dict position_dict(mesh::RingModel& model, const mesh::RingPosition& p) {
   nlohmann::json j = io::position_json(p);
   std::map<std::string, std::vector<double>> columns;
+  std::map<std::string, std::vector<bool>> flags;  // e.g. liner_contact: numpy bool arrays
   for (const nlohmann::json& section : j["sections"])
-    for (const auto& [key, value] : section.items()) columns[key].push_back(value.get<double>());
+    for (const auto& [key, value] : section.items()) {
+      if (value.is_boolean())
+        flags[key].push_back(value.get<bool>());
+      else
+        columns[key].push_back(value.get<double>());
+    }
   j.erase("sections");
   py::dict d = from_json(j);
   for (const auto& [key, values] : columns) d[py::str(key)] = array1(values);
+  for (const auto& [key, values] : flags) {
+    py::array_t<bool> a(static_cast<py::ssize_t>(values.size()));
+    for (std::size_t i = 0; i < values.size(); ++i) a.mutable_at(static_cast<py::ssize_t>(i)) = values[i];
+    d[py::str(key)] = a;
+  }
   d["mean_twist_rad"] = model.mean_twist_rad(p);
   model.reset_solver_state();  // the seated state as the area sweep computes it
   d["static_twist_mean_rad"] = model.mean_twist_rad(model.seat());

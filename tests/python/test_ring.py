@@ -136,6 +136,9 @@ def test_position_equals_the_cli(cases, tmp_path):
         assert np.array_equal(p[key], [s[key] for s in sections]), key
     for key in ("area_above_m2", "area_below_m2", "floating"):
         assert p[key] == j[key], key
+    # Flags per section (the face touching the bore) are numpy bool arrays.
+    assert p["liner_contact"].dtype == np.bool_
+    assert np.array_equal(p["liner_contact"], [s["liner_contact"] for s in sections])
 
 
 def test_tension_sweep_static_twist_is_monotonic(second):
