@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "viz/axis_ticks.hpp"
 #include "viz/heat_map.hpp"
@@ -30,8 +31,8 @@ namespace ringtwist::viz {
 namespace {
 // The surface on grid-index axes in a unit box (x: F index, y: M index, z: area), coloured
 // with the same viridis as the top view.
-void add_surface(vtkRenderer* ren, const std::vector<std::vector<double>>& A_mm2, double amin,
-                 double amax) {
+void add_surface(vtkRenderer* ren, double aspect, const std::vector<std::vector<double>>& A_mm2,
+                 double amin, double amax) {
   const std::size_t nf = A_mm2.size(), nm = A_mm2.front().size();
   const double span = amax > amin ? amax - amin : 1.0;
   vtkNew<vtkPoints> pts;
@@ -71,11 +72,22 @@ void add_surface(vtkRenderer* ren, const std::vector<std::vector<double>>& A_mm2
   actor->GetProperty()->SetEdgeColor(0.25, 0.25, 0.25);
   actor->GetProperty()->SetLineWidth(0.5);
   ren->AddActor(actor);
+  // The camera as vtkRenderer::ResetCamera would place it for the unit box [0, 1]^2 x
+  // [0, 0.6], but with the viewport's aspect given: before the first render, ResetCamera reads
+  // the aspect from the window, and that read is not reliable off-screen (now and then 1
+  // instead of 0.63: a camera 20 % closer and the axes' labels outside the view).
+  const double centre[3] = {0.5, 0.5, 0.3}, radius = 0.5 * std::sqrt(1.0 + 1.0 + 0.36);
+  double dir[3] = {2.3 - 0.5, -1.6 - 0.5, 1.9 - 0.25};
+  const double norm = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
   vtkCamera* cam = ren->GetActiveCamera();
-  cam->SetFocalPoint(0.5, 0.5, 0.25);
-  cam->SetPosition(2.3, -1.6, 1.9);
+  const double half = 0.5 * cam->GetViewAngle() * std::numbers::pi / 180.0;
+  const double fit = aspect < 1.0 ? std::atan(std::tan(half) * aspect) : half;
+  const double distance = radius / std::sin(fit);
+  cam->SetFocalPoint(centre);
+  cam->SetPosition(centre[0] + distance * dir[0] / norm, centre[1] + distance * dir[1] / norm,
+                   centre[2] + distance * dir[2] / norm);
   cam->SetViewUp(0, 0, 1);
-  ren->ResetCamera();
+  ren->ResetCameraClippingRange();
   cam->Zoom(0.85);  // room for the axes' labels
 }
 
@@ -196,7 +208,7 @@ Image render_area_surface(const mesh::AreaMatrices& a, Flank which, const AreaSu
   labels.add(head, title, 0.5 * o.width, 0.5 * title_h, ts);
   const double split = 0.45;
   vtkRenderer* left = win.add_viewport(0, 0, split, 1 - tf);
-  add_surface(left, mm2, amin, amax);
+  add_surface(left, split * o.width / ((1 - tf) * o.height), mm2, amin, amax);
   add_surface_axes(left, {split * o.width, (1 - tf) * o.height}, a.axial_force_N,
                    a.twisting_moment_Nm, amin,
                    amax > amin ? amax - amin : 1.0, label, std::max(11, o.height / 75), labels);
