@@ -24,11 +24,6 @@ void check_grid(const std::vector<double>& g, const std::string& field) {
     if (i > 0) require(g[i] > g[i - 1], field, "grid values must increase strictly");
   }
 }
-void check_tilt_range(double tilt_rad, const char* field) {
-  require(std::abs(tilt_rad) < 0.05, field,
-          "must be within +- 2.86 deg (0.05 rad), got " +
-              number_text(tilt_rad * 180 / std::numbers::pi) + " deg");
-}
 
 /// The ring's axial play in the groove with tilted flanks: the flanks are planes through z = 0
 /// (lower) and z = H (upper) at the bore radius, tilted by their angles (> 0 raises the outer
@@ -73,8 +68,15 @@ double tilted_groove_play_m(const RingCase& c, const CrossSection& cs) {
   return best;
 }
 
-void check_fits_tilted_groove(const RingCase& c, const CrossSection& cs) {
+/// Each tilt within +- 0.05 rad, then the ring must fit between the tilted flanks.
+void check_flank_tilts(const RingCase& c, const CrossSection& cs) {
   const GrooveGeometry& g = c.groove;
+  for (const auto& [tilt, field] :
+       {std::pair{g.upper_flank_tilt_rad, "groove.upper_flank_tilt_deg"},
+        std::pair{g.lower_flank_tilt_rad, "groove.lower_flank_tilt_deg"}})
+    require(std::abs(tilt) < 0.05, field,
+            "must be within +- 2.86 deg (0.05 rad), got " +
+                number_text(tilt * 180 / std::numbers::pi) + " deg");
   if (g.upper_flank_tilt_rad == 0.0 && g.lower_flank_tilt_rad == 0.0) return;
   const double play = tilted_groove_play_m(c, cs);
   if (play > 0.0) return;
@@ -107,13 +109,9 @@ void validate(const RingCase& c) {
     copy.section = SectionShape{};
     copy.section.radial_width_m = cs.radial_width_m;
     copy.section.height_m = cs.height_m;
-    copy.groove.upper_flank_tilt_rad = copy.groove.lower_flank_tilt_rad = 0.0;  // checked below
+    copy.groove.upper_flank_tilt_rad = copy.groove.lower_flank_tilt_rad = 0.0;  // below, with the polygon's corners
     validate(copy);
-    for (const auto& [tilt, field] :
-         {std::pair{c.groove.upper_flank_tilt_rad, "groove.upper_flank_tilt_deg"},
-          std::pair{c.groove.lower_flank_tilt_rad, "groove.lower_flank_tilt_deg"}})
-      check_tilt_range(tilt, field);
-    check_fits_tilted_groove(c, cs);
+    check_flank_tilts(c, cs);
     return;
   }
   require(std::isfinite(c.bore_diameter_m) && c.bore_diameter_m >= kMinBore_m &&
@@ -147,10 +145,6 @@ void validate(const RingCase& c) {
               number_text((c.bore_diameter_m - 2 * s.radial_width_m) * 1e3) +
               ") mm so that the ring clears the groove root, got " +
               number_text(c.groove.root_diameter_m * 1e3) + " mm");
-  for (const auto& [tilt, field] :
-       {std::pair{c.groove.upper_flank_tilt_rad, "groove.upper_flank_tilt_deg"},
-        std::pair{c.groove.lower_flank_tilt_rad, "groove.lower_flank_tilt_deg"}})
-    check_tilt_range(tilt, field);
   require(
       c.end_gap_m >= 0 && c.end_gap_m < 0.05 * std::numbers::pi * c.bore_diameter_m,
       "ring.end_gap_mm",
@@ -202,7 +196,7 @@ void validate(const RingCase& c) {
                                   c.groove.root_diameter_m));
   check_grid(c.axial_force_grid_N, "areas.axial_force_N");
   check_grid(c.twisting_moment_grid_Nm, "areas.twisting_moment_Nm");
-  check_fits_tilted_groove(c, cs);
+  check_flank_tilts(c, cs);
 }
 
 void set_default_grid(RingCase& c, int points) {
