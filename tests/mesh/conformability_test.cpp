@@ -150,7 +150,9 @@ TEST(Conformability, OpenRingFollowsASmallOvality) {
       EXPECT_EQ(p.area_face_m2, 0.0);
       const mesh::LightGapSummary g = mesh::summarise_light_gap(m, p);
       EXPECT_EQ(g.nonconforming_arc_rad, 0.0);
-      if (g.open_arc_rad > 0.0) EXPECT_GT(g.theta_of_max_rad, 0.9 * m.theta_end_rad());
+      if (g.open_arc_rad > 0.0) {
+        EXPECT_GT(g.theta_of_max_rad, 0.9 * m.theta_end_rad());
+      }
       for (const mesh::SectionPosition& s : p.sections) {
         EXPECT_NEAR(s.bore_deviation_m, 5e-6 * std::cos(2 * s.theta_rad - phase), 1e-18);
         EXPECT_NEAR(s.centroid_dr_m, s.bore_deviation_m, 2e-8 + s.light_gap_m) << s.theta_rad;
