@@ -7,16 +7,11 @@
 #include <stdexcept>
 
 #include "common/number_text.hpp"
+#include "io/table_lines.hpp"
 
 namespace ringtwist::io {
 
 namespace {
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-
 // A finite number filling the whole field, else nullopt-like false.
 bool parse(const std::string& s, double& v) {
   try {
@@ -42,20 +37,16 @@ void read_bore_radius_csv(const std::string& file, mesh::BoreDistortion& d) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file + ": cannot open the bore radius table (bore.radius_csv)");
   constexpr double kDeg = std::numbers::pi / 180.0;
-  std::string line;
+  TableLine t;
   int n = 0, first_row = 0;
   bool header = false;
   std::vector<double> deg, um;
   auto fail = [&](int at, const std::string& m) -> void {
     throw std::runtime_error(file + ":" + std::to_string(at) + ": " + m);
   };
-  while (std::getline(in, line)) {
-    ++n;
-    const std::string l = trim(line.substr(0, line.find('#')));
-    if (l.empty()) continue;
-    const auto comma = l.find(',');
-    const std::string a = trim(l.substr(0, comma));
-    const std::string b = comma == std::string::npos ? "" : trim(l.substr(comma + 1));
+  while (next_table_line(in, t)) {
+    n = t.number;
+    const std::string &l = t.text, &a = t.first, &b = t.second;
     if (!header) {
       if (a != "angle_deg" || b != "radius_deviation_um")
         fail(n, "the header must be `angle_deg,radius_deviation_um`");
@@ -63,7 +54,7 @@ void read_bore_radius_csv(const std::string& file, mesh::BoreDistortion& d) {
       continue;
     }
     double va = 0.0, vb = 0.0;
-    if (comma == std::string::npos || !parse(a, va) || !parse(b, vb))
+    if (!t.has_comma || !parse(a, va) || !parse(b, vb))
       fail(n, "not two finite numbers (angle_deg, radius_deviation_um): `" + l + "`");
     if (!(va >= 0.0 && va <= 360.0)) fail(n, "angle_deg must be in [0, 360], got " + number_text(va));
     if (!deg.empty() && !(va > deg.back()))

@@ -6,36 +6,25 @@
 #include <stdexcept>
 
 #include "common/number_text.hpp"
+#include "io/table_lines.hpp"
 
 namespace ringtwist::io {
-
-namespace {
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
-}
-}  // namespace
 
 ringgas::PressureTrace read_pressure_trace_csv(const std::string& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file + ": cannot open the pressure trace (chamber.trace_file)");
   static const std::map<std::string, double> units = {
       {"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}, {"bar", 1e5}, {"psi", 6894.757}, {"atm", 101325.0}};
-  std::string line;
-  int n = 0;
+  TableLine t;
   double scale = 0.0;
   std::string b_unit;
   std::vector<double> angle, pressure;
-  while (std::getline(in, line)) {
-    ++n;
-    const std::string l = trim(line.substr(0, line.find('#')));
-    if (l.empty()) continue;
-    const auto comma = l.find(',');
-    if (comma == std::string::npos)
+  while (next_table_line(in, t)) {
+    const int n = t.number;
+    const std::string &l = t.text, &a = t.first, &b = t.second;
+    if (!t.has_comma)
       throw std::runtime_error(file + ":" + std::to_string(n) +
                                ": expected two comma-separated columns");
-    const std::string a = trim(l.substr(0, comma)), b = trim(l.substr(comma + 1));
     if (scale == 0.0) {
       if (a != "crank_angle_deg" || b.rfind("pressure_", 0) != 0)
         throw std::runtime_error(file + ":" + std::to_string(n) +
