@@ -72,6 +72,7 @@ PackModel::PackModel(const EngineCase& e, const PressureTrace& chamber)
   }
   layout_.size = s;
   seat_.assign(rings_.size(), Seat::Floating);
+  viscosity_memory_.assign(rings_.size(), ViscosityMemory{});
   boundary_p_.assign(static_cast<std::size_t>(net_.node_count()), 0.0);
 }
 
@@ -87,7 +88,8 @@ std::vector<double> PackModel::initial_state() {
       const PackRing& pr = rings_[k];
       const FaceLoads L = pr.face_loads({p_[pr.above], p_[pr.below], p_[pr.behind]});
       const lube::RingFilmResult fr = lube::solve_ring_film(
-          *pr.film, film_inputs(k, 0.0, 0.0, 0.0, L.inward_line_load_N_per_m));
+          *pr.film, film_inputs(k, piston_distance_m(e_.crank, 0.0), 0.0, 0.0, 0.0,
+                                L.inward_line_load_N_per_m));
       y[layout_.ring_film[k]] = fr.h_min_m / pr.roughness_m;
     }
   }
@@ -132,6 +134,7 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
   net_.node_states(y, boundary_p_, p_, T_);
   const double a_down = omega_ * omega_ * piston_distance_d2(e_.crank, theta);  // d2s/dt2
   const double v_down = omega_ * piston_distance_d1(e_.crank, theta);
+  const double s_down = layout_.ring_film.empty() ? 0.0 : piston_distance_m(e_.crank, theta);
   area_.assign(static_cast<std::size_t>(net_.path_count()), 0.0);
   area_[path_chamber_] = e_.top_land_flow_area_m2;
   if (rs) rs->assign(rings_.size(), RingState{});
@@ -163,7 +166,7 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
       // liner's reaction moves from the contact point to the film's centre of load.
       const int f = layout_.ring_film[k];
       const lube::RingFilmInputs in =
-          film_inputs(k, t, pr.roughness_m * y[f], v, L.inward_line_load_N_per_m);
+          film_inputs(k, s_down, v_down, pr.roughness_m * y[f], v, L.inward_line_load_N_per_m);
       lube::RingFilmResult fr;
       try {
         fr = lube::film_rates(*pr.film, in);
@@ -376,18 +379,25 @@ void PackModel::set_geometry(PackRing& pr, std::size_t k) {
   }
 }
 
-lube::RingFilmInputs PackModel::film_inputs(std::size_t k, double t, double h_min_m,
-                                            double v_ring_m_s, double inward_line_load_N_m) const {
+lube::RingFilmInputs PackModel::film_inputs(std::size_t k, double s_m, double v_down_m_s,
+                                            double h_min_m, double v_ring_m_s,
+                                            double inward_line_load_N_m) {
   const PackRing& pr = rings_[k];
-  const double theta = omega_ * t;
   lube::RingFilmInputs in;
   in.h_min_m = h_min_m;
-  in.sliding_velocity_m_s = -omega_ * piston_distance_d1(e_.crank, theta) + v_ring_m_s;
+  in.sliding_velocity_m_s = -v_down_m_s + v_ring_m_s;
   in.p_above_Pa = p_[pr.above];
   in.p_below_Pa = p_[pr.below];
   in.radial_load_N_per_m = pr.tension_line_load_N_m - inward_line_load_N_m;
-  const double x = piston_distance_m(e_.crank, theta) + pr.spec->depth_below_top_ring_m;
-  in.viscosity_Pa_s = lube::viscosity_Pa_s(e_.lubrication.oil, liner_temperature_.at(x));
+  // The liner temperature where the ring is; the viscosity kept for the same position (the
+  // Newton iterations and Jacobian columns of one time).
+  const double x = s_m + pr.spec->depth_below_top_ring_m;
+  ViscosityMemory& memory = viscosity_memory_[k];
+  if (!(x == memory.x_m)) {
+    memory.x_m = x;
+    memory.viscosity_Pa_s = lube::viscosity_Pa_s(e_.lubrication.oil, liner_temperature_.at(x));
+  }
+  in.viscosity_Pa_s = memory.viscosity_Pa_s;
   in.supply_film_m = e_.lubrication.supply_film_m;
   return in;
 }

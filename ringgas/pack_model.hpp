@@ -12,6 +12,7 @@
 // No-twist rings carry a discrete seat (floating, on the lower flank, on the upper flank); root
 // functions locate impacts (restitution v+ = -e v-, Eq. 16; below kStickVelocity_m_s the ring
 // stays seated) and lift-off (the net force pulling away exceeds the adhesion, Eq. 15).
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -139,8 +140,15 @@ class PackModel : public OdeSystem {
  private:
   void set_geometry(PackRing& pr, std::size_t k);
   /// The face film's inputs of ring k at time t [s] (the pressures of the last node_states()).
-  lube::RingFilmInputs film_inputs(std::size_t k, double t, double h_min_m, double v_ring_m_s,
-                                   double inward_line_load_N_m) const;
+  /// `s_m` and `v_down_m_s`: the piston's distance from TDC and its downward velocity at t.
+  lube::RingFilmInputs film_inputs(std::size_t k, double s_m, double v_down_m_s, double h_min_m,
+                                   double v_ring_m_s, double inward_line_load_N_m);
+
+  // Per ring: the oil viscosity at the last liner position (film_inputs()).
+  struct ViscosityMemory {
+    double x_m = std::numeric_limits<double>::quiet_NaN(), viscosity_Pa_s = 0.0;
+  };
+  std::vector<ViscosityMemory> viscosity_memory_;
 
   const EngineCase& e_;
   const PressureTrace& chamber_trace_;

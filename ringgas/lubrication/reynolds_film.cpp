@@ -15,39 +15,52 @@ constexpr int kActiveSetStepsPerCell = 2;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // h_T / sigma = g(lambda) = lambda Phi + phi and g' = Phi, Phi' = phi on [-8, 8], step 1/32,
-// by cubic Hermite with the exact slopes (error < 1e-9 sigma): no erfc or exp per node.
+// by cubic Hermite with the exact slopes (error < 1e-9 sigma): no erfc or exp per node. Each
+// interval keeps its two cubics in powers of the local coordinate s in [0, 1) (Horner: three
+// multiply-adds each; one cache line per interval).
 constexpr double kGapStep = 1.0 / 32.0, kGapMin = -8.0;
 constexpr int kGapNodes = 513;
-// Per node g, Phi and the slopes times the step (one cache line's half per node).
-struct GapNode {
-  double g, Phi, dg, dPhi;  // dg = Phi kGapStep, dPhi = phi kGapStep
+struct GapInterval {
+  double g[4], Phi[4];  // f(s) = f[0] + s (f[1] + s (f[2] + s f[3]))
 };
 struct GapTable {
-  std::vector<GapNode> node;
-  GapTable() : node(kGapNodes) {
-    for (int i = 0; i < kGapNodes; ++i) {
+  std::vector<GapInterval> interval;
+  GapTable() : interval(kGapNodes - 1) {
+    const auto node = [](int i, double& g, double& Phi, double& phi) {
       const double lam = kGapMin + kGapStep * i;
-      const double Phi = 0.5 * std::erfc(-lam * std::numbers::sqrt2 * 0.5);
-      const double phi =
-          std::exp(-0.5 * lam * lam) * 0.5 * std::numbers::sqrt2 / std::sqrt(std::numbers::pi);
-      node[static_cast<std::size_t>(i)] = {lam * Phi + phi, Phi, Phi * kGapStep, phi * kGapStep};
+      Phi = 0.5 * std::erfc(-lam * std::numbers::sqrt2 * 0.5);
+      phi = std::exp(-0.5 * lam * lam) * 0.5 * std::numbers::sqrt2 / std::sqrt(std::numbers::pi);
+      g = lam * Phi + phi;
+    };
+    // The Hermite cubic of values a, b and slopes (per unit s) da, db in powers of s.
+    const auto cubic = [](double a, double da, double b, double db, double* c) {
+      c[0] = a;
+      c[1] = da;
+      c[2] = 3.0 * (b - a) - 2.0 * da - db;
+      c[3] = 2.0 * (a - b) + da + db;
+    };
+    for (int i = 0; i + 1 < kGapNodes; ++i) {
+      double g0, P0, p0, g1, P1, p1;
+      node(i, g0, P0, p0);
+      node(i + 1, g1, P1, p1);
+      GapInterval& t = interval[static_cast<std::size_t>(i)];
+      cubic(g0, P0 * kGapStep, g1, P1 * kGapStep, t.g);
+      cubic(P0, p0 * kGapStep, P1, p1 * kGapStep, t.Phi);
     }
   }
 };
-const GapNode* gap_table() {
+const GapInterval* gap_table() {
   static const GapTable t;
-  return t.node.data();
+  return t.interval.data();
 }
 // g(lambda) and Phi(lambda) for lambda in [-8, 8).
-inline void average_gap_ratio(const GapNode* t, double lam, double& g, double& Phi) {
+inline void average_gap_ratio(const GapInterval* t, double lam, double& g, double& Phi) {
   const double x = (lam - kGapMin) * (1.0 / kGapStep);
   const int i = std::clamp(static_cast<int>(x), 0, kGapNodes - 2);
-  const double s = x - i, s2 = s * s, s3 = s2 * s;
-  const double h01 = s2 * (3.0 - 2.0 * s), h00 = 1.0 - h01, h10 = s3 - 2 * s2 + s, h11 = s3 - s2;
-  const GapNode& a = t[i];
-  const GapNode& b = t[i + 1];
-  g = h00 * a.g + h10 * a.dg + h01 * b.g + h11 * b.dg;
-  Phi = h00 * a.Phi + h10 * a.dPhi + h01 * b.Phi + h11 * b.dPhi;
+  const double s = x - i;
+  const GapInterval& c = t[i];
+  g = c.g[0] + s * (c.g[1] + s * (c.g[2] + s * c.g[3]));
+  Phi = c.Phi[0] + s * (c.Phi[1] + s * (c.Phi[2] + s * c.Phi[3]));
 }
 }  // namespace
 
@@ -117,6 +130,15 @@ ReynoldsFilm::ReynoldsFilm(const FaceProfile& profile, std::vector<double> faces
     bucket_[static_cast<std::size_t>(j)] = i;
   }
   K_.assign(N + 1, 0.0);
+  R_.assign(N + 1, 0.0);
+  G_.assign(N, 0.0);
+  G_inv_.assign(N, 0.0);
+  crh_.assign(N, 0.0);
+  crs_.assign(N, 0.0);
+  pe_.assign(N, 0.0);
+  hs_cav_.assign(N, 0);
+  inv_12d_.assign(N + 1, 0.0);
+  for (int i = 1; i < n_; ++i) inv_12d_[i] = 1.0 / (12.0 * (zc_[i] - zc_[i - 1]));
   cav_.assign(N, 0);
   cav_next_.assign(N, 0);
 }
@@ -156,7 +178,7 @@ void ReynoldsFilm::set_gap(double h_min, double twist) {
   z_min_ = shape_z_min_;
   h_min_ = h_min;
   gap_set_ = true;
-  const GapNode* table = gap_table();
+  const GapInterval* table = gap_table();
   const double sig = sigma_, h_far = sig > 0.0 ? 8.0 * sig : -kInf, floor = 1e-6 * sig;
   for (int k = 0; k < m; ++k) {
     const double hn = h_min + shape_[k];
@@ -177,6 +199,31 @@ void ReynoldsFilm::set_gap(double h_min, double twist) {
       dhT_node_[k] = Phi;
     }
   }
+  if (cut_ >= 0) {  // the last solve's cut cell back to the grid's
+    const int i = cut_;
+    lo_[i] = zf_[i];
+    hi_[i] = zf_[i + 1];
+    w_[i] = hi_[i] - lo_[i];
+    c_[i] = zc_[i];
+    cut_ = -1;
+  }
+  // Per cell: its gaps, d(film volume)/d(h_min) and the viscosity-free conductance of its
+  // lower face h^3 / (12 d) and its inverse (prepare() divides by mu; the cut cell and the
+  // film's end faces are its own).
+  const double *const hn = h_node_.data(), *const dT = dhT_node_.data(), *const w = w_.data(),
+               *const d = inv_12d_.data();
+  double *const hlo = hlo_.data(), *const hc = hc_.data(), *const hhi = hhi_.data(),
+               *const sq = sq_.data(), *const G = G_.data(), *const Gi = G_inv_.data();
+  const bool rough = sig > 0.0;
+  for (int i = 0; i < n_; ++i) {
+    const double h0 = hn[2 * i];
+    hlo[i] = h0;
+    hc[i] = hn[2 * i + 1];
+    hhi[i] = hn[2 * i + 2];
+    sq[i] = rough ? w[i] * dT[2 * i + 1] : w[i];
+    G[i] = h0 * h0 * h0 * d[i];
+  }
+  for (int i = 1; i < n_; ++i) Gi[i] = 1.0 / G[i];
 }
 
 int ReynoldsFilm::cell_at(double z) const {
@@ -219,11 +266,16 @@ void ReynoldsFilm::prepare(const FilmFlow& f, double z_in) {
   p_lead_ = U > 0.0 ? f.p_top_Pa : f.p_bottom_Pa;
   // The cells are the grid's but for the inlet cell, cut at z_in when starved (a cell
   // thinner than 1e-6 of its width is dropped: its pressure is the meniscus's).
-  if (cut_ >= 0) {
-    lo_[cut_] = zf_[cut_];
-    hi_[cut_] = zf_[cut_ + 1];
-    w_[cut_] = hi_[cut_] - lo_[cut_];
-    c_[cut_] = zc_[cut_];
+  if (cut_ >= 0) {  // the last solve's cut cell back to the grid's
+    const int i = cut_;
+    lo_[i] = zf_[i];
+    hi_[i] = zf_[i + 1];
+    w_[i] = hi_[i] - lo_[i];
+    c_[i] = zc_[i];
+    hlo_[i] = h_node_[2 * i];
+    hc_[i] = h_node_[2 * i + 1];
+    hhi_[i] = h_node_[2 * i + 2];
+    sq_[i] = sigma_ > 0.0 ? w_[i] * dhT_node_[2 * i + 1] : w_[i];
     cut_ = -1;
   }
   if (U < 0.0 && z_in > z0_) {
@@ -250,27 +302,26 @@ void ReynoldsFilm::prepare(const FilmFlow& f, double z_in) {
   const double p_trail = U > 0.0 ? f.p_bottom_Pa : f.p_top_Pa;
   const bool rough = sigma_ > 0.0;
   {
-    const double *const hn = h_node_.data(), *const dT = dhT_node_.data(), *const w = w_.data(),
-                        *const zc = zc_.data();
-    double *const hlo = hlo_.data(), *const hc = hc_.data(), *const hhi = hhi_.data(),
-                  *const src = src_.data(), *const sq = sq_.data(), *const bound = bound_.data();
-    const double um = u_m_;
-    for (int i = 0; i < n_; ++i) {
-      hlo[i] = hn[2 * i];
-      hc[i] = hn[2 * i + 1];
-      hhi[i] = hn[2 * i + 2];
-      src[i] = um * (hn[2 * i + 2] - hn[2 * i]);
-      sq[i] = rough ? w[i] * dT[2 * i + 1] : w[i];  // d(film volume)/d(h_min)
-    }
+    const double* const zc = zc_.data();
+    double* const bound = bound_.data();
     // Downstream of the smallest gap (centres beyond z_min in the liner's direction) the
     // cavity is vented to the trailing edge.
+    // m: the first centre above z_min (centres increase).
     const double zm = z_min_;
-    if (U > 0.0)
-      for (int i = 0; i < n_; ++i) bound[i] = zc[i] < zm ? p_trail : p_lo;
-    else if (U < 0.0)
-      for (int i = 0; i < n_; ++i) bound[i] = zc[i] > zm ? p_trail : p_lo;
-    else
-      for (int i = 0; i < n_; ++i) bound[i] = p_lo;
+    int m = std::min(std::max(cell_at(zm), 0), n_ - 1);
+    while (m > 0 && zc[m - 1] > zm) --m;
+    while (m < n_ && !(zc[m] > zm)) ++m;
+    if (U > 0.0) {  // below: zc < zm (the centres at or below z_min but for one equal to it)
+      int e = m;
+      while (e > 0 && !(zc[e - 1] < zm)) --e;
+      std::fill(bound, bound + e, p_trail);
+      std::fill(bound + e, bound + n_, p_lo);
+    } else if (U < 0.0) {
+      std::fill(bound, bound + m, p_lo);
+      std::fill(bound + m, bound + n_, p_trail);
+    } else {
+      std::fill(bound, bound + n_, p_lo);
+    }
   }
   if (cut_ >= 0) {
     const int i = cut_;
@@ -279,31 +330,62 @@ void ReynoldsFilm::prepare(const FilmFlow& f, double z_in) {
     hlo_[i] = gap_at(lo_[i]);
     hhi_[i] = gap_at(hi_[i]);
     hc_[i] = gap_at(c_[i]);
-    src_[i] = u_m_ * (hhi_[i] - hlo_[i]);
     sq_[i] = w_[i] * (rough ? dhT_at(c_[i]) : 1.0);
     const bool downstream = (U > 0.0 && c_[i] < z_min_) || (U < 0.0 && c_[i] > z_min_);
     bound_[i] = downstream ? p_trail : p_lo;
   }
   if (a_ > b_) return;
-  // Conductances h^3 / (12 mu d) at the faces, d the distance of the centres (the cut cell's
-  // own centre where the inlet cuts it).
-  const double k12 = 1.0 / (12.0 * mu);
+  // Conductances h^3 / (12 mu d) at the faces, d the distance of the centres (set_gap()'s
+  // h^3 / (12 d) over mu), and their inverses R; the Couette terms. The film's end faces
+  // (half a cell to the edge pressure) and the faces next to a cut cell's moved centre are
+  // their own.
+  const double inv_mu = 1.0 / mu;
+  {
+    const double *const G = G_.data(), *const Gi = G_inv_.data(), *const hlo = hlo_.data(),
+                 *const hhi = hhi_.data();
+    double *const K = K_.data(), *const R = R_.data(), *const src = src_.data();
+    const double um = u_m_;
+    for (int i = a_ + 1; i <= b_; ++i) {
+      K[i] = G[i] * inv_mu;
+      R[i] = Gi[i] * mu;
+    }
+    for (int i = a_; i <= b_; ++i) src[i] = um * (hhi[i] - hlo[i]);
+  }
   const auto cube = [](double h) { return h * h * h; };
-  for (int i = a_ + 1; i <= b_; ++i) K_[i] = cube(hlo_[i]) * k12 / (c_[i] - c_[i - 1]);
-  K_[a_] = cube(hlo_[a_]) * k12 / (c_[a_] - lo_[a_]);
-  K_[b_ + 1] = cube(hhi_[b_]) * k12 / (hi_[b_] - c_[b_]);
+  const auto own = [&](int i, double h, double dist) {
+    K_[i] = cube(h) * inv_mu / (12.0 * dist);
+    R_[i] = 1.0 / K_[i];
+  };
+  own(a_, hlo_[a_], c_[a_] - lo_[a_]);
+  own(b_ + 1, hhi_[b_], hi_[b_] - c_[b_]);
+  if (cut_ >= 0) {
+    for (int i : {cut_, cut_ + 1})
+      if (i > a_ && i <= b_) own(i, hlo_[i], c_[i] - c_[i - 1]);
+  }
 }
 
 int ReynoldsFilm::active_set(const FilmFlow& f, Mode mode, double value, double damping, double& V,
                              bool& unbounded) {
   const bool reynolds = f.condition == CavitationCondition::Reynolds;
+  if (mode == Mode::Load)
+    return reynolds ? active_set_impl<true, true>(f, value, damping, V, unbounded)
+                    : active_set_impl<false, true>(f, value, damping, V, unbounded);
+  return reynolds ? active_set_impl<true, false>(f, value, damping, V, unbounded)
+                  : active_set_impl<false, false>(f, value, damping, V, unbounded);
+}
+
+// kReynolds: the Reynolds condition (else Half-Sommerfeld); kLoad: V solved for the load
+// `value` (else V = value given).
+template <bool kReynolds, bool kLoad>
+int ReynoldsFilm::active_set_impl(const FilmFlow& f, double value, double damping, double& V,
+                                  bool& unbounded) {
   const double top = top_z_m();
   const double s = std::clamp(f.reference_split_z_m, z0_, top);
   const double p_ref_int = f.p_bottom_Pa * (s - z0_) + f.p_top_Pa * (top - s);
   unbounded = false;
   if (a_ > b_) {  // no film at all
-    V = mode == Mode::Squeeze ? value : kInf;
-    unbounded = mode == Mode::Load;
+    V = kLoad ? kInf : value;
+    unbounded = kLoad;
     return 0;
   }
   const double p_scale =
@@ -317,7 +399,6 @@ int ReynoldsFilm::active_set(const FilmFlow& f, Mode mode, double value, double 
   const double* const src = src_.data();
   const double* const sq = sq_.data();
   const double* const bound = bound_.data();
-  double* const cpv = cp_.data();
   double* const pav = pa_.data();
   double* const pbv = pb_.data();
   double* const pv = p_.data();
@@ -325,47 +406,63 @@ int ReynoldsFilm::active_set(const FilmFlow& f, Mode mode, double value, double 
   char* const cav_next = cav_next_.data();
   const double* const wv = w_.data();
   const int a = a_, b = b_;
+  const double* const R = R_.data();
+  const double* const hlo = hlo_.data();
+  double* const cr = cp_.data();  // per free cell: sums over the faces up to its lower one
+  double* const crh = crh_.data();
+  double* const crs = crs_.data();
+  const double um = u_m_;
   for (int it = 1; it <= max_steps; ++it) {
-    // Rows (free: the Reynolds operator's mass balance; cavitated: p = p_c) eliminated as they
-    // are built (Thomas; free rows are diagonally dominant), for the right-hand side without
-    // squeeze (pa_) and, for a given load, the response to a unit squeeze velocity (pb_). A
-    // cavitated row (p = p_c) leaves cp = 0, pa = p_c, pb = 0.
-    const bool two = mode == Mode::Load;
-    double cp = 0.0, pa = 0.0, pb = 0.0;
-    for (int i = a; i <= b; ++i) {
-      if (reynolds && cav[i]) {
-        cp = 0.0;
-        pa = bound[i];
-        pb = 0.0;
-      } else {
-        const double sub = i > a ? -K[i] : 0.0;
-        const double sup = i < b ? -K[i + 1] : 0.0;
-        const double diag = K[i] + K[i + 1];
-        double r0 = -src[i];
-        if (i == a) r0 += K[a] * p_bc_lo_;
-        if (i == b) r0 += K[b + 1] * p_bc_hi_;
-        if (!two) r0 -= value * sq[i];  // V known: one right-hand side
-        const double inv = 1.0 / (diag - sub * cp);
-        cp = sup * inv;
-        pa = (r0 - sub * pa) * inv;
-        pb = two ? (-sq[i] - sub * pb) * inv : 0.0;
+    // The pressures on the current set, for dh_min/dt = 0 (pa_) and per unit dh_min/dt (pb_).
+    // Cavitated rows (Reynolds) hold p = p_c. A run of free rows [i0, i1] between two known
+    // pressures (an edge's, half a cell out, or a cavitated neighbour's) is solved in flux
+    // form: its rows say q_{i+1} = q_i - V sq_i for the face fluxes
+    //   q_j = K_j (p_{j-1} - p_j) + u_m h_j,
+    // so q_j = q0 - V S_j (S_j: the cells' sq below face j) and, with R_j = 1 / K_j,
+    //   p_i = p_L - sum_{j <= i} R_j (q_j - u_m h_j),
+    // q0 from the pressure beyond the run's last face: the same linear system as the rows'
+    // (Thomas would eliminate it with a division chain), by sums.
+    for (int i = a; i <= b;) {
+      if (kReynolds && cav[i]) {
+        pav[i] = bound[i];
+        pbv[i] = 0.0;
+        ++i;
+        continue;
       }
-      cpv[i] = cp;
-      pav[i] = pa;
-      pbv[i] = pb;
+      const int i0 = i;
+      const double pL = i0 == a ? p_bc_lo_ : bound[i0 - 1];
+      double CR = 0.0, CRh = 0.0, CRS = 0.0, S = 0.0;
+      for (; i <= b && !(kReynolds && cav[i]); ++i) {
+        const double r = R[i];
+        CR += r;
+        CRh += r * hlo[i];
+        CRS += r * S;
+        cr[i] = CR;
+        crh[i] = CRh;
+        crs[i] = CRS;
+        S += sq[i];
+      }
+      const int i1 = i - 1;
+      const double pR = i1 == b ? p_bc_hi_ : bound[i1 + 1];
+      const double h_end = i1 == b ? hhi_[b] : hlo[i1 + 1];
+      const double r = R[i1 + 1];
+      CR += r;
+      CRh += r * h_end;
+      CRS += r * S;
+      const double q0a = (pL - pR + um * CRh) / CR, q0b = CRS / CR;
+      for (int k = i0; k <= i1; ++k) {
+        pav[k] = pL - q0a * cr[k] + um * crh[k];
+        pbv[k] = crs[k] - q0b * cr[k];
+      }
     }
-    // Back substitution; for a given load with the load's parts on the way (L0 + V L1: the
-    // load at V on the current set; cavitated cells at their cavity pressure).
+    // The load's parts (L0 + V L1: the load at V on the current set; cavitated cells at their
+    // cavity pressure).
     double L0 = dry_len_ * p_lead_ - p_ref_int, L1 = 0.0;
-    if (two) {
+    if (kLoad) {
       double l0 = 0.0, l1 = 0.0;
       for (int i = b; i >= a; --i) {
-        if (i < b) {
-          pav[i] -= cpv[i] * pav[i + 1];
-          pbv[i] -= cpv[i] * pbv[i + 1];
-        }
         if (cav[i]) {
-          l0 += wv[i] * (reynolds ? pav[i] : bound[i]);
+          l0 += wv[i] * (kReynolds ? pav[i] : bound[i]);
         } else {
           l0 += wv[i] * pav[i];
           l1 += wv[i] * pbv[i];
@@ -373,12 +470,10 @@ int ReynoldsFilm::active_set(const FilmFlow& f, Mode mode, double value, double 
       }
       L0 += l0;
       L1 = l1;
-    } else {
-      for (int i = b - 1; i >= a; --i) pav[i] -= cpv[i] * pav[i + 1];
     }
     // V: given, or from the load, linear in V on the current set.
-    if (mode == Mode::Squeeze) {
-      V = value;  // already in rhs0_ (pb_ = 0)
+    if (!kLoad) {
+      V = value;
     } else {
       // W_film(V) - c max(V, 0) = value: the damping resists separation only.
       const bool approach = L1 < 0.0 && (value - L0) / L1 <= 0.0;
@@ -391,49 +486,52 @@ int ReynoldsFilm::active_set(const FilmFlow& f, Mode mode, double value, double 
         if (value <= L0 + 1e-12 * std::max({std::abs(L0), std::abs(value), 1.0})) {
           unbounded = true;
           V = kInf;
-        } else {
-          int first = a;
-          double v_first = -kInf;
-          for (int i = a; i <= b; ++i) {
-            double vi;
-            if (reynolds) {
-              const double pl = i > a ? pav[i - 1] : p_bc_lo_;
-              const double ph = i < b ? pav[i + 1] : p_bc_hi_;
-              const double g0 = K[i] * (pav[i] - pl) - K[i + 1] * (ph - pav[i]) + src[i];
-              vi = sq[i] > 1e-300 ? -g0 / sq[i] : -kInf;
-            } else {
-              vi = pbv[i] < 0.0 ? (bound[i] - pav[i]) / pbv[i] : -kInf;
-            }
-            if (vi > v_first) {
-              v_first = vi;
-              first = i;
-            }
-          }
-          cav[first] = 0;
-          release = 1;
-          continue;
+          for (int i = a; i <= b; ++i) pv[i] = pav[i];
+          return it;  // every cell cavitated, consistent for dh/dt -> +inf
         }
-      } else {
-        V = (value - L0) / L1;
+        int first = a;
+        double v_first = -kInf;
+        for (int i = a; i <= b; ++i) {
+          double vi;
+          if (kReynolds) {
+            const double pl = i > a ? pav[i - 1] : p_bc_lo_;
+            const double ph = i < b ? pav[i + 1] : p_bc_hi_;
+            const double g0 = K[i] * (pav[i] - pl) - K[i + 1] * (ph - pav[i]) + src[i];
+            vi = sq[i] > 1e-300 ? -g0 / sq[i] : -kInf;
+          } else {
+            vi = pbv[i] < 0.0 ? (bound[i] - pav[i]) / pbv[i] : -kInf;
+          }
+          if (vi > v_first) {
+            v_first = vi;
+            first = i;
+          }
+        }
+        cav[first] = 0;
+        release = 1;
+        continue;
       }
-    }
-    // A load no squeeze can reach: every cell cavitated, consistent for dh/dt -> +inf.
-    if (unbounded) {
-      for (int i = a; i <= b; ++i) pv[i] = pav[i];
-      return it;
+      V = (value - L0) / L1;
     }
     // Pressures and the next set.
     double dp_max = 0.0;
-    for (int i = a; i <= b; ++i) {
-      pv[i] = mode == Mode::Load ? pav[i] + V * pbv[i] : pav[i];
-      dp_max = std::max(dp_max, std::abs(pv[i] - bound[i]));
+    if (kLoad) {
+      for (int i = a; i <= b; ++i) {
+        pv[i] = pav[i] + V * pbv[i];
+        dp_max = std::max(dp_max, std::abs(pv[i] - bound[i]));
+      }
+    } else {
+      for (int i = a; i <= b; ++i) {
+        pv[i] = pav[i] + value * pbv[i];
+        dp_max = std::max(dp_max, std::abs(pv[i] - bound[i]));
+      }
     }
     const double tol_p = 1e-12 * std::max(p_scale, dp_max);
     bool changed = false, added = false;
     for (int i = a; i <= b; ++i) {
       char next;
-      if (!reynolds || !cav[i]) {
+      if (!kReynolds || !cav[i]) {
         next = pv[i] < bound[i] - tol_p ? 1 : 0;
+        added = added || next;
       } else {
         // Mass imbalance of the Reynolds operator at the cavity pressure (>= 0 to stay).
         const double pl = i > a ? pv[i - 1] : p_bc_lo_;
@@ -447,13 +545,18 @@ int ReynoldsFilm::active_set(const FilmFlow& f, Mode mode, double value, double 
       }
       cav_next[i] = next;
       changed = changed || next != cav[i];
-      added = added || (next && !cav[i]);
     }
+    // Half-Sommerfeld: the set only cuts the load; with V given one solve is the answer.
+    if (!kReynolds && !kLoad) {
+      if (changed) std::copy(cav_next + a, cav_next + b + 1, cav + a);
+      return it;
+    }
+    if (!changed) return it;
     // Inside a cavity g = u_m dh + V w >= 0 wherever the film diverges, so the plain active
     // set frees one cell per front and step. A front that keeps receding frees 1, 2, 4, ...
     // cells (its cavity's next cells in the same direction); an overshoot re-cavitates the
     // cells with p < p_c at once and starts the count again: O(log N) steps from a cold start.
-    if (reynolds && release > 1) {
+    if (kReynolds && release > 1) {
       for (int i = a; i <= b; ++i) {
         if (!(cav[i] && !cav_next[i])) continue;
         const bool from_below = i > a && !cav[i - 1];
@@ -469,9 +572,7 @@ int ReynoldsFilm::active_set(const FilmFlow& f, Mode mode, double value, double 
     // re-cavitate, again), and the plain active set is finite (one cell per front and step).
     if (added && release > 1) doubling = false;
     release = added || !doubling ? 1 : 2 * release;
-    for (int i = a; i <= b; ++i) cav[i] = cav_next[i];
-    // Half-Sommerfeld: the set only cuts the load; with V given one solve is the answer.
-    if (!changed || (!reynolds && mode == Mode::Squeeze)) return it;
+    std::copy(cav_next + a, cav_next + b + 1, cav + a);
   }
   return -1;  // not converged
 }
@@ -480,26 +581,48 @@ int ReynoldsFilm::active_set(const FilmFlow& f, Mode mode, double value, double 
 // of ln(h1/h0)/(h1 - h0) in eps = (h1 - h0)/(h1 + h0) where the gap varies little).
 // atanh(e) / e = sum e^2j / (2j + 1): to e^14 for |e| < 0.15 (the next term < 4e-15 of it;
 // the logarithm beyond).
+namespace {
+// atanh(e) / e for e^2 = e2 < 0.15^2 (the series above).
+inline double atanh_ratio(double e2) {
+  return 1.0 +
+         e2 * (1.0 / 3.0 +
+               e2 * (1.0 / 5.0 +
+                     e2 * (1.0 / 7.0 +
+                           e2 * (1.0 / 9.0 +
+                                 e2 * (1.0 / 11.0 + e2 * (1.0 / 13.0 + e2 * (1.0 / 15.0)))))));
+}
+}  // namespace
+
 double ReynoldsFilm::inv_h(double h0, double h1, double L) {
   const double r = 1.0 / (h1 + h0);
   const double e = (h1 - h0) * r;
-  if (std::abs(e) < 0.15) {
-    const double e2 = e * e;
-    const double series =
-        1.0 + e2 * (1.0 / 3.0 +
-                    e2 * (1.0 / 5.0 +
-                          e2 * (1.0 / 7.0 +
-                                e2 * (1.0 / 9.0 +
-                                      e2 * (1.0 / 11.0 + e2 * (1.0 / 13.0 + e2 * (1.0 / 15.0)))))));
-    return 2.0 * L * r * series;
-  }
+  if (std::abs(e) < 0.15) return 2.0 * L * r * atanh_ratio(e * e);
   return L * std::log(h1 / h0) / (h1 - h0);
+}
+
+// inv_h over a cell's two halves of length L each (gaps h0, hc, h1): one division for both
+// where both take the series.
+double ReynoldsFilm::inv_h_cell(double h0, double hc, double h1, double L) {
+  const double s0 = h0 + hc, s1 = hc + h1;
+  const double d = 1.0 / (s0 * s1);
+  const double r0 = s1 * d, r1 = s0 * d;  // 1 / s0, 1 / s1
+  const double e0 = (hc - h0) * r0, e1 = (h1 - hc) * r1;
+  if (std::abs(e0) < 0.15 && std::abs(e1) < 0.15)
+    return 2.0 * L * (r0 * atanh_ratio(e0 * e0) + r1 * atanh_ratio(e1 * e1));
+  return inv_h(h0, hc, L) + inv_h(hc, h1, L);
 }
 
 // Streamers of fraction min(1, h_c / h) on a half cell: integral min(1, h_c / h) / h dz.
 double ReynoldsFilm::streamer_half(double h0, double h1, double h_c, double L) {
   if (h0 >= h_c && h1 >= h_c) return h_c * L / (h0 * h1);
   return std::min(1.0, 2.0 * h_c / (h0 + h1)) * inv_h(h0, h1, L);
+}
+
+// streamer_half over a cell's two halves (length L each): h_c L (1 / (h0 hc) + 1 / (hc h1))
+// with one division where the streamers fill neither half.
+double ReynoldsFilm::streamer_cell(double h0, double hc, double h1, double h_c, double L) {
+  if (h0 >= h_c && hc >= h_c && h1 >= h_c) return h_c * L * (h0 + h1) / (h0 * hc * h1);
+  return streamer_half(h0, hc, h_c, L) + streamer_half(hc, h1, h_c, L);
 }
 
 // The gap at z in node interval k (no search).
@@ -550,7 +673,7 @@ double ReynoldsFilm::streamer_integral(double za, double zb, double h_c) const {
   });
 }
 
-FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double& inflow) const {
+FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double& inflow) {
   const bool reynolds = f.condition == CavitationCondition::Reynolds;
   const double U = f.sliding_velocity_m_s, mu = f.viscosity_Pa_s, top = top_z_m();
   FilmSolution r;
@@ -568,31 +691,60 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
     return r;
   }
   // Effective pressure (Half-Sommerfeld: cut at the cavity's) and cavity flags.
-  const auto pe = [&](int i) { return reynolds ? p_[i] : std::max(p_[i], bound_[i]); };
-  const auto is_cav = [&](int i) { return reynolds ? cav_[i] != 0 : p_[i] < bound_[i]; };
-  double poise = 0.0, paxial = 0.0, p_max = r.max_pressure_Pa;
+  const double* pe = p_.data();
+  const char* cavf = cav_.data();
+  if (!reynolds) {
+    for (int i = a_; i <= b_; ++i) {
+      pe_[i] = std::max(p_[i], bound_[i]);
+      hs_cav_[i] = p_[i] < bound_[i] ? 1 : 0;
+    }
+    pe = pe_.data();
+    cavf = hs_cav_.data();
+  }
+  // The load and its moment, the axial pressure force -integral (p - p_ref) dh (its p_ref
+  // part from the gaps at the wet region's ends and at the split: the cells' dh add up), the
+  // Poiseuille shear.
+  double poise = 0.0, pdh = 0.0, p_max = r.max_pressure_Pa;
   {
-    const double *const P = p_.data(), *const B = bound_.data(), *const w = w_.data(),
-                        *const c = c_.data(), *const hlo = hlo_.data(), *const hhi = hhi_.data();
-    const double pt = f.p_top_Pa, pb = f.p_bottom_Pa;
+    const double *const w = w_.data(), *const c = c_.data(), *const hlo = hlo_.data(),
+                 *const hhi = hhi_.data();
     double below = p_bc_lo_;
     for (int i = a_; i <= b_; ++i) {
-      const double p = reynolds ? P[i] : std::max(P[i], B[i]);
+      const double p = pe[i];
       load += w[i] * p;
       mom += w[i] * c[i] * p;
-      paxial -= (p - (c[i] > s ? pt : pb)) * (hhi[i] - hlo[i]);
+      pdh += p * (hhi[i] - hlo[i]);
       p_max = std::max(p_max, p);
       poise += hlo[i] * (p - below);
       below = p;
     }
   }
+  const int i_s = static_cast<int>(std::upper_bound(c_.begin() + a_, c_.begin() + b_ + 1, s) -
+                                   c_.begin());  // the first wet centre above the split
+  const double h_s = i_s <= b_ ? hlo_[i_s] : hhi_[b_];
+  const double paxial =
+      -pdh + f.p_bottom_Pa * (h_s - hlo_[a_]) + f.p_top_Pa * (hhi_[b_] - h_s);
   r.max_pressure_Pa = p_max;
-  poise += hhi_[b_] * (p_bc_hi_ - pe(b_));
+  poise += hhi_[b_] * (p_bc_hi_ - pe[b_]);
   r.load_N_per_m = load;
   r.load_moment_N = mom;
   r.poiseuille_N_per_m = -0.5 * poise;
   r.pressure_axial_N_per_m = paxial;
-  // Couette shear, streamers and the film's ends, walking in the direction the liner carries
+  // The full cells' Couette shear (the exact integral of 1/h over their two halves) and width.
+  double couette = 0.0;
+  {
+    const double *const w = w_.data(), *const hlo = hlo_.data(), *const hhi = hhi_.data(),
+                 *const hc = hc_.data();
+    double wet = 0.0;
+    for (int i = a_; i <= b_; ++i) {
+      if (cavf[i]) continue;
+      couette += i == cut_ ? full_integral(lo_[i], hi_[i])
+                           : inv_h_cell(hlo[i], hc[i], hhi[i], 0.5 * w[i]);
+      wet += w[i];
+    }
+    r.wetted_width_m = wet;
+  }
+  // The rupture points and the cavities' streamers, walking in the direction the liner carries
   // the oil (down for U > 0). Where the film ruptures (Reynolds) dp/dz = 0, so its flux is
   // the Couette flux of the gap there: u_m h(z_c) = q(z_c). The finite-volume fluxes are
   // conservative (q changes by -V w across a cell), so the rupture point solves
@@ -600,22 +752,15 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
   // second order, as the flux is (placing z_c by the pressures alone is first order, and the
   // streamers' shear depends on h_c = h(z_c) to first order).
   const bool down = U > 0.0;
-  const int len = b_ - a_ + 1;
-  const auto cell = [&](int k) { return down ? b_ - k : a_ + k; };
-  double couette = 0.0, h_c = down ? hhi_[b_] : hlo_[a_];
-  int k = 0;
-  while (k < len) {
-    // A run of full cells [k, k_end).
-    int k_end = k;
-    while (k_end < len && !is_cav(cell(k_end))) ++k_end;
-    for (int j = k; j < k_end; ++j) {
-      const int i = cell(j);
-      couette += i == cut_ ? full_integral(lo_[i], hi_[i])
-                           : inv_h(hlo_[i], hc_[i], 0.5 * w_[i]) + inv_h(hc_[i], hhi_[i], 0.5 * w_[i]);
-    }
+  const int dir = down ? -1 : 1, stop = down ? a_ - 1 : b_ + 1;
+  double h_c = down ? hhi_[b_] : hlo_[a_];
+  for (int i = down ? b_ : a_; i != stop;) {
+    // A run of full cells [i, e) (their shear and width are summed above).
+    int e = i;
+    while (e != stop && !cavf[e]) e += dir;
     double z_c = kInf;  // rupture inside the next (cavitated) cell, if located
-    if (k_end > k && k_end < len) {
-      const int i1 = cell(k_end - 1), i2 = cell(k_end);
+    if (e != i && e != stop) {
+      const int i1 = e - dir, i2 = e;
       const double face = down ? lo_[i1] : hi_[i1];
       const double far = down ? lo_[i2] : hi_[i2];
       z_c = face;
@@ -626,25 +771,37 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
       } else if (U != 0.0) {
         const double q_f = down ? -K_[i1] * (p_[i1] - p_[i2]) + u_m_ * hlo_[i1]
                                 : -K_[i1 + 1] * (p_[i2] - p_[i1]) + u_m_ * hhi_[i1];
-        const double Vf = sigma_ > 0.0 ? V * dhT_at(face) : V;
+        // The face, the next cell's far face and (uncut) the centre are nodes: read, not
+        // interpolated.
+        const int nf = down ? 2 * i1 : 2 * i1 + 2, nfar = down ? 2 * i2 : 2 * i2 + 2;
+        const bool face_node = z_node_[nf] == face, far_node = z_node_[nfar] == far;
+        const double Vf = sigma_ > 0.0 ? V * (face_node ? dhT_node_[nf] : dhT_at(face)) : V;
         const auto psi = [&](double z) { return u_m_ * gap_at(z) - q_f + Vf * (z - face); };
+        const auto psi_node = [&](int k) {
+          return u_m_ * h_node_[k] - q_f + Vf * (z_node_[k] - face);
+        };
         // The gap is linear between nodes (spacing dz/2): psi is piecewise linear, its first
         // root beyond the last full centre is found exactly.
-        const double dir = down ? -1.0 : 1.0;
-        double za = c_[i1], fa = psi(za);
+        double za = c_[i1], fa = u_m_ * hc_[i1] - q_f + Vf * (za - face);
         // The first node beyond za in the direction of the walk.
-        int kn = node_interval(za);
-        if (down) {
-          if (z_node_[kn] >= za - 1e-9 * w_[i1]) --kn;
+        int kn;
+        if (i1 != cut_) {
+          kn = nf;
         } else {
-          ++kn;
-          if (z_node_[kn] <= za + 1e-9 * w_[i1]) ++kn;
+          kn = node_interval(za);
+          if (down) {
+            if (z_node_[kn] >= za - 1e-9 * w_[i1]) --kn;
+          } else {
+            ++kn;
+            if (z_node_[kn] <= za + 1e-9 * w_[i1]) ++kn;
+          }
+          kn = std::clamp(kn, 0, 2 * n_);
         }
-        kn = std::clamp(kn, 0, 2 * n_);
         for (int guard = 0; guard < 8; ++guard) {
           const double zn = z_node_[kn];
           const bool last = dir * (zn - far) >= 0.0 || kn == 0 || kn == 2 * n_;
-          const double zb = last ? far : zn, fb = psi(zb);
+          const double zb = last ? far : zn;
+          const double fb = !last ? psi_node(kn) : far_node ? psi_node(nfar) : psi(far);
           if ((fa > 0.0) != (fb > 0.0)) {
             z_c = za + (zb - za) * fa / (fa - fb);
             break;
@@ -652,48 +809,50 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
           if (last) break;
           za = zb;
           fa = fb;
-          kn += down ? -1 : 1;
+          kn += dir;
         }
       }
       // Between the last full centre and z_c the film is full: correct the midpoint sum for
       // the half cell beyond the centre and the part of the next cell the film still fills.
       const double half = std::abs(face - c_[i1]);
-      couette -= full_integral(std::min(face, c_[i1]), std::max(face, c_[i1]));
+      {
+        const int nf = down ? 2 * i1 : 2 * i1 + 2;
+        couette -= i1 != cut_ && z_node_[nf] == face
+                       ? inv_h(h_node_[nf], hc_[i1], half)
+                       : full_integral(std::min(face, c_[i1]), std::max(face, c_[i1]));
+      }
       const double lf = std::abs(z_c - c_[i1]);
       couette += full_integral(std::min(z_c, c_[i1]), std::max(z_c, c_[i1]));
       h_c = gap_at(z_c);
       if (U != 0.0 && !std::isfinite(r.rupture_z_m)) r.rupture_z_m = z_c;
       r.wetted_width_m += lf - half;
     }
-    for (int j = k; j < k_end; ++j) r.wetted_width_m += w_[cell(j)];
-    // The cavitated run [k_end, k_cav): streamers of fraction h_c / h; in the first cell only
-    // beyond z_c.
-    int k_cav = k_end;
-    while (k_cav < len && is_cav(cell(k_cav))) ++k_cav;
-    for (int j = k_end; j < k_cav; ++j) {
-      const int i = cell(j);
-      if (j == k_end && std::isfinite(z_c)) {
-        const double far = down ? lo_[i] : hi_[i];
+    // The cavitated run [e, q): streamers of fraction h_c / h; in the first cell only beyond
+    // z_c.
+    int q = e;
+    while (q != stop && cavf[q]) q += dir;
+    for (int j = e; j != q; j += dir) {
+      if (j == e && std::isfinite(z_c)) {
+        const double far = down ? lo_[j] : hi_[j];
         couette += streamer_integral(std::min(far, z_c), std::max(far, z_c), h_c);
-      } else if (i == cut_) {
-        couette += streamer_integral(lo_[i], hi_[i], h_c);
+      } else if (j == cut_) {
+        couette += streamer_integral(lo_[j], hi_[j], h_c);
       } else {
-        couette += streamer_half(hlo_[i], hc_[i], h_c, 0.5 * w_[i]) +
-                   streamer_half(hc_[i], hhi_[i], h_c, 0.5 * w_[i]);
+        couette += streamer_cell(hlo_[j], hc_[j], hhi_[j], h_c, 0.5 * w_[j]);
       }
     }
-    k = k_cav;
+    i = q;
   }
   r.couette_N_per_m = -mu * U * couette;
   // Fluxes (up +) through the two edges of the wet region.
-  const double q_lo = -K_[a_] * (pe(a_) - p_bc_lo_) + u_m_ * hlo_[a_];
-  const double q_hi = -K_[b_ + 1] * (p_bc_hi_ - pe(b_)) + u_m_ * hhi_[b_];
+  const double q_lo = -K_[a_] * (pe[a_] - p_bc_lo_) + u_m_ * hlo_[a_];
+  const double q_hi = -K_[b_ + 1] * (p_bc_hi_ - pe[b_]) + u_m_ * hhi_[b_];
   if (U > 0.0) {
     inflow = -q_hi;
-    r.flux_out_m2_s = is_cav(a_) ? std::abs(u_m_) * h_c : std::max(-q_lo, 0.0);
+    r.flux_out_m2_s = cavf[a_] ? std::abs(u_m_) * h_c : std::max(-q_lo, 0.0);
   } else if (U < 0.0) {
     inflow = q_lo;
-    r.flux_out_m2_s = is_cav(b_) ? std::abs(u_m_) * h_c : std::max(q_hi, 0.0);
+    r.flux_out_m2_s = cavf[b_] ? std::abs(u_m_) * h_c : std::max(q_hi, 0.0);
   }
   return r;
 }

@@ -19,7 +19,10 @@
 //   >= 0, (p - p_c) g = 0 per cell, solved by a primal-dual active set (Hintermueller, Ito &
 //   Kunisch, SIAM J. Optim. 2003) whose every step is one tridiagonal solve: an M-matrix, so the
 //   iteration is finite and stays robust as the film thins to the roughness (the conductances
-//   h^3 only rescale rows). For a given load the squeeze velocity is one more unknown, linear
+//   h^3 only rescale rows). The tridiagonal system of each run of free cells is solved in flux
+//   form (the face fluxes follow from the run's first one by the cells' mass balances, the
+//   pressures from the fluxes by running sums of the faces' resistances 1/K): the same
+//   equations as the Thomas algorithm's, without its chain of dependent divisions. For a given load the squeeze velocity is one more unknown, linear
 //   on each active set; a bisection on it (the load is monotone in it) is the fallback.
 // Cavity pressure: downstream of the minimum film (in the direction the liner carries the oil)
 // the cavity is vented to the gas at the trailing edge, p_c = p_trailing; upstream (where only a
@@ -71,8 +74,8 @@
 // Performance: one object per ring keeps its grid, its sampled profile, the face's shape for
 // the last twist and its workspace (no allocation per solve; not thread-safe per object). The
 // active set of the last solve starts the next one: 1.0-1.2 steps per call over a cycle; a
-// RingFilm::film_rates() call with 40 cells costs ~1.0-1.2 us (bench/lubrication_bench.cpp), a
-// solve inside the coupled cycle ~13,000 instructions at 32 cells (docs/lubrication.md
+// RingFilm::film_rates() call with 40 cells costs ~0.7-0.8 us (bench/lubrication_bench.cpp), a
+// solve inside the coupled cycle ~11,000 instructions at 32 cells (docs/lubrication.md
 // "Cost").
 #include <limits>
 #include <vector>
@@ -180,12 +183,17 @@ class ReynoldsFilm {
   void prepare(const FilmFlow& flow, double z_in);
   int active_set(const FilmFlow& flow, Mode mode, double value, double damping, double& V,
                  bool& unbounded);
-  FilmSolution post(const FilmFlow& flow, double V, double z_in, double& inflow) const;
+  template <bool kReynolds, bool kLoad>
+  int active_set_impl(const FilmFlow& flow, double value, double damping, double& V,
+                      bool& unbounded);
+  FilmSolution post(const FilmFlow& flow, double V, double z_in, double& inflow);
   [[nodiscard]] double gap_at(double z) const;
   [[nodiscard]] int cell_at(double z) const;        // cell containing z (clamped)
   [[nodiscard]] int node_interval(double z) const;  // k: z_node_[k] <= z < z_node_[k + 1]
   static double inv_h(double h0, double h1, double L);
+  static double inv_h_cell(double h0, double hc, double h1, double L);
   static double streamer_half(double h0, double h1, double h_c, double L);
+  static double streamer_cell(double h0, double hc, double h1, double h_c, double L);
   [[nodiscard]] double gap_in(int k, double z) const;  // in node interval k
   template <class Piece>
   double sum_pieces(double za, double zb, Piece f) const;
@@ -207,8 +215,14 @@ class ReynoldsFilm {
   int a_ = 0, b_ = 0, cut_ = -1;
   double u_m_ = 0.0, p_lead_ = 0.0, p_bc_lo_ = 0.0, p_bc_hi_ = 0.0, dry_len_ = 0.0, dry_mom_ = 0.0;
   std::vector<double> zc_, lo_, hi_, w_, c_, hlo_, hhi_, hc_, K_, src_, bound_, sq_;
+  std::vector<double> inv_12d_;  // 1 / (12 x the distance of the centres) at the inner faces
+  std::vector<double> R_;        // 1 / K_ (the faces' resistances)
+  std::vector<double> G_, G_inv_;  // set_gap(): h^3 / (12 d) at the inner faces, its inverse
+  std::vector<double> crh_, crs_;  // active_set(): running sums of a run of free cells
   std::vector<double> cp_, pa_, pb_, p_;
   std::vector<char> cav_, cav_next_;
+  std::vector<double> pe_;     // post(), Half-Sommerfeld: max(p, p_c)
+  std::vector<char> hs_cav_;  // post(), Half-Sommerfeld: p < p_c
   std::vector<int> bucket_;    // cell_at(): the cell at the start of each equal bucket
   double bucket_scale_ = 0.0;  // buckets per metre
 };
