@@ -72,7 +72,7 @@ PackModel::PackModel(const EngineCase& e, const PressureTrace& chamber)
   }
   layout_.size = s;
   seat_.assign(rings_.size(), Seat::Floating);
-  viscosity_memory_.assign(rings_.size(), ViscosityMemory{});
+  film_memory_.assign(rings_.size(), FilmMemory{});
   boundary_p_.assign(static_cast<std::size_t>(net_.node_count()), 0.0);
 }
 
@@ -102,6 +102,7 @@ std::vector<double> PackModel::initial_state() {
     seat_[k] = up ? Seat::Upper : Seat::Lower;
     y[layout_.position(k)] = up ? rings_[k].clearance_m : 0.0;
   }
+  forget_film_results();
   return y;
 }
 
@@ -169,7 +170,23 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
           film_inputs(k, s_down, v_down, pr.roughness_m * y[f], v, L.inward_line_load_N_per_m);
       lube::RingFilmResult fr;
       try {
-        fr = lube::film_rates(*pr.film, in);
+        // roots() after a step (motion_only) sees the step's final state, one Newton
+        // correction away from the last right-hand side at the same time: it takes that
+        // evaluation's film instead of solving its own (the friction differs by the
+        // correction's effect; event times move by that over dF/dt, and an ensemble of
+        // perturbed runs shows blow-by and friction errors against a 1e-9 reference no larger
+        // than without: docs/lubrication.md "Cost"). At any other time (the root search
+        // inside a step, after an event) the film is solved.
+        FilmMemory& mem = film_memory_[k];
+        if (motion_only && mem.t == t) {
+          fr = mem.result;
+        } else {
+          fr = lube::film_rates(*pr.film, in);
+          if (dydt) {  // a right-hand side (not an output row or a root check)
+            mem.t = t;
+            mem.result = fr;
+          }
+        }
       } catch (const std::runtime_error& ex) {
         char where[96];
         std::snprintf(where, sizeof where, "\" at %.2f deg, h_min %.3g um)",
@@ -275,6 +292,7 @@ void PackModel::roots(double t, const double* y, double* g) {
 }
 
 bool PackModel::on_roots(double t, std::vector<double>& y, const std::vector<int>& fired) {
+  forget_film_results();
   evaluate(t, y.data(), nullptr, nullptr, nullptr);
   bool changed = false;
   for (std::size_t k = 0; k < rings_.size(); ++k) {
@@ -392,7 +410,7 @@ lube::RingFilmInputs PackModel::film_inputs(std::size_t k, double s_m, double v_
   // The liner temperature where the ring is; the viscosity kept for the same position (the
   // Newton iterations and Jacobian columns of one time).
   const double x = s_m + pr.spec->depth_below_top_ring_m;
-  ViscosityMemory& memory = viscosity_memory_[k];
+  FilmMemory& memory = film_memory_[k];
   if (!(x == memory.x_m)) {
     memory.x_m = x;
     memory.viscosity_Pa_s = lube::viscosity_Pa_s(e_.lubrication.oil, liner_temperature_.at(x));
@@ -413,6 +431,11 @@ void PackModel::set_seats(const std::vector<Seat>& seats) {
     throw std::invalid_argument("warm start: seats for " + std::to_string(seats.size()) +
                                 " rings, the pack has " + std::to_string(seat_.size()));
   seat_ = seats;
+  forget_film_results();
+}
+
+void PackModel::forget_film_results() {
+  for (FilmMemory& m : film_memory_) m.t = std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace ringtwist::ringgas

@@ -144,11 +144,15 @@ class PackModel : public OdeSystem {
   lube::RingFilmInputs film_inputs(std::size_t k, double s_m, double v_down_m_s, double h_min_m,
                                    double v_ring_m_s, double inward_line_load_N_m);
 
-  // Per ring: the oil viscosity at the last liner position (film_inputs()).
-  struct ViscosityMemory {
+  // Per ring: the oil viscosity at the last liner position (film_inputs()), and the film's
+  // last result with the time it was computed for (roots() reuses it, see evaluate()).
+  struct FilmMemory {
     double x_m = std::numeric_limits<double>::quiet_NaN(), viscosity_Pa_s = 0.0;
+    double t = std::numeric_limits<double>::quiet_NaN();
+    lube::RingFilmResult result;
   };
-  std::vector<ViscosityMemory> viscosity_memory_;
+  std::vector<FilmMemory> film_memory_;
+  void forget_film_results();  ///< the state was changed (an event, a start): no reuse
 
   const EngineCase& e_;
   const PressureTrace& chamber_trace_;

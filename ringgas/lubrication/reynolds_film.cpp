@@ -74,6 +74,15 @@ double average_gap_m(double h, double sigma) {
   return std::max(sigma * (lam * Phi + phi), 1e-6 * sigma);
 }
 
+double ReynoldsFilm::average_gap_of(double h_m) const {
+  const double sig = sigma_;
+  if (!(sig > 0.0) || h_m >= 8.0 * sig) return h_m;  // beyond 8 sigma h_T - h < 1e-17 sigma
+  if (h_m < -8.0 * sig) return average_gap_m(h_m, sig);
+  double g, Phi;
+  average_gap_ratio(gap_table(), h_m / sig, g, Phi);
+  return std::max(sig * g, 1e-6 * sig);
+}
+
 ReynoldsFilm::ReynoldsFilm(const FaceProfile& profile, int cells, double sigma)
     : ReynoldsFilm(profile,
                    cells >= 4 ? uniform_cell_faces(profile, cells)
@@ -180,6 +189,7 @@ void ReynoldsFilm::set_gap(double h_min, double twist) {
   gap_set_ = true;
   const GapInterval* table = gap_table();
   const double sig = sigma_, h_far = sig > 0.0 ? 8.0 * sig : -kInf, floor = 1e-6 * sig;
+  const double inv_sig = sig > 0.0 ? 1.0 / sig : 0.0;
   for (int k = 0; k < m; ++k) {
     const double hn = h_min + shape_[k];
     h_nom_[k] = hn;
@@ -194,7 +204,7 @@ void ReynoldsFilm::set_gap(double h_min, double twist) {
       dhT_node_[k] = 0.0;
     } else {
       double g, Phi;
-      average_gap_ratio(table, hn / sig, g, Phi);
+      average_gap_ratio(table, hn * inv_sig, g, Phi);
       h_node_[k] = std::max(sig * g, floor);
       dhT_node_[k] = Phi;
     }
@@ -422,10 +432,12 @@ int ReynoldsFilm::active_set_impl(const FilmFlow& f, double value, double dampin
     //   p_i = p_L - sum_{j <= i} R_j (q_j - u_m h_j),
     // q0 from the pressure beyond the run's last face: the same linear system as the rows'
     // (Thomas would eliminate it with a division chain), by sums.
+    double l0 = 0.0, l1 = 0.0;
     for (int i = a; i <= b;) {
       if (kReynolds && cav[i]) {
         pav[i] = bound[i];
         pbv[i] = 0.0;
+        if (kLoad) l0 += wv[i] * bound[i];
         ++i;
         continue;
       }
@@ -451,26 +463,22 @@ int ReynoldsFilm::active_set_impl(const FilmFlow& f, double value, double dampin
       CRS += r * S;
       const double q0a = (pL - pR + um * CRh) / CR, q0b = CRS / CR;
       for (int k = i0; k <= i1; ++k) {
-        pav[k] = pL - q0a * cr[k] + um * crh[k];
-        pbv[k] = crs[k] - q0b * cr[k];
+        const double pa = pL - q0a * cr[k] + um * crh[k], pb = crs[k] - q0b * cr[k];
+        pav[k] = pa;
+        pbv[k] = pb;
+        if (kLoad) {
+          if (!kReynolds && cav[k]) {  // Half-Sommerfeld: the load at the cavity's pressure
+            l0 += wv[k] * bound[k];
+          } else {
+            l0 += wv[k] * pa;
+            l1 += wv[k] * pb;
+          }
+        }
       }
     }
     // The load's parts (L0 + V L1: the load at V on the current set; cavitated cells at their
     // cavity pressure).
-    double L0 = dry_len_ * p_lead_ - p_ref_int, L1 = 0.0;
-    if (kLoad) {
-      double l0 = 0.0, l1 = 0.0;
-      for (int i = b; i >= a; --i) {
-        if (cav[i]) {
-          l0 += wv[i] * (kReynolds ? pav[i] : bound[i]);
-        } else {
-          l0 += wv[i] * pav[i];
-          l1 += wv[i] * pbv[i];
-        }
-      }
-      L0 += l0;
-      L1 = l1;
-    }
+    double L0 = dry_len_ * p_lead_ - p_ref_int + l0, L1 = l1;
     // V: given, or from the load, linear in V on the current set.
     if (!kLoad) {
       V = value;
@@ -582,14 +590,16 @@ int ReynoldsFilm::active_set_impl(const FilmFlow& f, double value, double dampin
 // atanh(e) / e = sum e^2j / (2j + 1): to e^14 for |e| < 0.15 (the next term < 4e-15 of it;
 // the logarithm beyond).
 namespace {
-// atanh(e) / e for e^2 = e2 < 0.15^2 (the series above).
+// atanh(e) / e for e^2 = e2 < 0.15^2 (the series above; Estrin's scheme: a short chain of
+// dependent multiplications).
 inline double atanh_ratio(double e2) {
-  return 1.0 +
-         e2 * (1.0 / 3.0 +
-               e2 * (1.0 / 5.0 +
-                     e2 * (1.0 / 7.0 +
-                           e2 * (1.0 / 9.0 +
-                                 e2 * (1.0 / 11.0 + e2 * (1.0 / 13.0 + e2 * (1.0 / 15.0)))))));
+  const double e4 = e2 * e2;
+  // e^2 < 1e-3: four terms (the fifth, e^8 / 9, below 1.2e-13 of the sum)
+  if (e2 < 1e-3) return (1.0 + e2 * (1.0 / 3.0)) + e4 * (1.0 / 5.0 + e2 * (1.0 / 7.0));
+  const double e8 = e4 * e4;
+  const double a = 1.0 + e2 * (1.0 / 3.0), b = 1.0 / 5.0 + e2 * (1.0 / 7.0);
+  const double c = 1.0 / 9.0 + e2 * (1.0 / 11.0), d = 1.0 / 13.0 + e2 * (1.0 / 15.0);
+  return (a + e4 * b) + e8 * (c + e4 * d);
 }
 }  // namespace
 
@@ -602,7 +612,7 @@ double ReynoldsFilm::inv_h(double h0, double h1, double L) {
 
 // inv_h over a cell's two halves of length L each (gaps h0, hc, h1): one division for both
 // where both take the series.
-double ReynoldsFilm::inv_h_cell(double h0, double hc, double h1, double L) {
+inline double ReynoldsFilm::inv_h_cell(double h0, double hc, double h1, double L) {
   const double s0 = h0 + hc, s1 = hc + h1;
   const double d = 1.0 / (s0 * s1);
   const double r0 = s1 * d, r1 = s0 * d;  // 1 / s0, 1 / s1

@@ -150,6 +150,9 @@ class ReynoldsFilm {
   FilmSolution solve_with_load(const FilmFlow& flow, double load_N_per_m,
                                double separation_damping = 0.0);
 
+  /// average_gap_m(h_m, sigma) of this film's roughness from the table set_gap() uses (within
+  /// 1e-9 sigma).
+  [[nodiscard]] double average_gap_of(double h_m) const;
   [[nodiscard]] int cells() const { return n_; }
   /// The widest cell [m] (all of them on a uniform grid).
   [[nodiscard]] double cell_width_m() const { return dz_; }

@@ -145,7 +145,7 @@ RingFilmResult RingFilm::film_rates(const RingFilmInputs& in) {
   const AsperityLoad a = asperity_now();
   // W_film(V) - c max(V, 0) + A(h) = W, the separation damping c = (|W| + 1 N/m) tau / h_T.
   const double c =
-      (std::abs(W) + 1.0) * p_.separation_time_s / average_gap_m(h, p_.asperity.sigma_m);
+      (std::abs(W) + 1.0) * p_.separation_time_s / film_.average_gap_of(h);
   const FilmSolution s = film_.solve_with_load(flow(in), W - a.load_N_per_m, c);
   RingFilmResult r = assemble(in, s, a, h);
   r.separation_damping_N_per_m = -c * std::max(s.squeeze_velocity_m_s, 0.0);
