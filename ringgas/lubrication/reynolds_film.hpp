@@ -22,8 +22,9 @@
 //   h^3 only rescale rows). The tridiagonal system of each run of free cells is solved in flux
 //   form (the face fluxes follow from the run's first one by the cells' mass balances, the
 //   pressures from the fluxes by running sums of the faces' resistances 1/K): the same
-//   equations as the Thomas algorithm's, without its chain of dependent divisions. For a given load the squeeze velocity is one more unknown, linear
-//   on each active set; a bisection on it (the load is monotone in it) is the fallback.
+//   equations as the Thomas algorithm's, without its chain of dependent divisions. For a
+//   given load the squeeze velocity is one more unknown, linear on each active set; a
+//   bisection on it (the load is monotone in it) is the fallback.
 // Cavity pressure: downstream of the minimum film (in the direction the liner carries the oil)
 // the cavity is vented to the gas at the trailing edge, p_c = p_trailing; upstream (where only a
 // separating squeeze can cavitate) p_c = min(p_top, p_bottom). At U = 0 the lower everywhere.
