@@ -13,6 +13,9 @@ namespace {
 // Active-set steps allowed per cell of the film (plus a few): each step moves every front.
 constexpr int kActiveSetStepsPerCell = 2;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The spread of the face resistances 1/K over a run of free cells up to which its pressures are
+// solved in flux form (beyond it by the Thomas algorithm, see active_set_impl).
+constexpr double kFluxFormResistanceRange = 1e10;
 
 // h_T / sigma = g(lambda) = lambda Phi + phi and g' = Phi, Phi' = phi on [-8, 8], step 1/32,
 // by cubic Hermite with the exact slopes (error < 1e-9 sigma): no erfc or exp per node. Each
@@ -190,6 +193,7 @@ void ReynoldsFilm::set_gap(double h_min, double twist) {
   const GapInterval* table = gap_table();
   const double sig = sigma_, h_far = sig > 0.0 ? 8.0 * sig : -kInf, floor = 1e-6 * sig;
   const double inv_sig = sig > 0.0 ? 1.0 / sig : 0.0;
+  double h_least = kInf;
   for (int k = 0; k < m; ++k) {
     const double hn = h_min + shape_[k];
     h_nom_[k] = hn;
@@ -208,7 +212,9 @@ void ReynoldsFilm::set_gap(double h_min, double twist) {
       h_node_[k] = std::max(sig * g, floor);
       dhT_node_[k] = Phi;
     }
+    h_least = std::min(h_least, h_node_[k]);
   }
+  h_least_ = h_least;
   if (cut_ >= 0) {  // the last solve's cut cell back to the grid's
     const int i = cut_;
     lo_[i] = zf_[i];
@@ -443,11 +449,19 @@ int ReynoldsFilm::active_set_impl(const FilmFlow& f, double value, double dampin
       }
       const int i0 = i;
       const double pL = i0 == a ? p_bc_lo_ : bound[i0 - 1];
-      double CR = 0.0, CRh = 0.0, CRS = 0.0, S = 0.0;
+      // The Couette fluxes relative to that of the film's least gap, u_m (h_j - h_ref): the
+      // sums then hold differences of gaps (as the rows' u_m dh), exactly 0 on a flat land,
+      // small where the resistances are large; with u_m h_j itself they cancel to the
+      // pressures from terms ~ 6 mu U L / h^2, which deep in asperity contact (h_T << sigma)
+      // swamp them in round-off (tests/ringgas/lubrication_reynolds_test.cpp, FlatFace).
+      const double h_ref = h_least_;
+      double CR = 0.0, CRh = 0.0, CRS = 0.0, S = 0.0, r_min = kInf, r_max = 0.0;
       for (; i <= b && !(kReynolds && cav[i]); ++i) {
         const double r = R[i];
+        r_min = std::min(r_min, r);
+        r_max = std::max(r_max, r);
         CR += r;
-        CRh += r * hlo[i];
+        CRh += r * (hlo[i] - h_ref);
         CRS += r * S;
         cr[i] = CR;
         crh[i] = CRh;
@@ -458,14 +472,43 @@ int ReynoldsFilm::active_set_impl(const FilmFlow& f, double value, double dampin
       const double pR = i1 == b ? p_bc_hi_ : bound[i1 + 1];
       const double h_end = i1 == b ? hhi_[b] : hlo[i1 + 1];
       const double r = R[i1 + 1];
-      CR += r;
-      CRh += r * h_end;
-      CRS += r * S;
-      const double q0a = (pL - pR + um * CRh) / CR, q0b = CRS / CR;
+      r_min = std::min(r_min, r);
+      r_max = std::max(r_max, r);
+      if (r_max <= kFluxFormResistanceRange * r_min) {
+        CR += r;
+        CRh += r * (h_end - h_ref);
+        CRS += r * S;
+        const double q0a = (pL - pR + um * CRh) / CR, q0b = CRS / CR;
+        for (int k = i0; k <= i1; ++k) {
+          pav[k] = pL - q0a * cr[k] + um * crh[k];
+          pbv[k] = crs[k] - q0b * cr[k];
+        }
+      } else {
+        // Resistances over more than kFluxFormResistanceRange (faces deep in asperity
+        // contact, h_T << sigma, beside open ones): the run's pressures hang on one flux whose
+        // rounding the largest resistances amplify; the Thomas algorithm on its rows keeps
+        // each pressure to its own neighbours' precision.
+        double cp = 0.0, pa = 0.0, pb = 0.0;
+        for (int k = i0; k <= i1; ++k) {
+          const double sub = -K[k];  // the first row's meets cp = pa = pb = 0
+          double r0 = -src[k];
+          if (k == i0) r0 += K[i0] * pL;
+          if (k == i1) r0 += K[i1 + 1] * pR;
+          const double inv = 1.0 / (K[k] + K[k + 1] - sub * cp);
+          cp = -K[k + 1] * inv;
+          pa = (r0 - sub * pa) * inv;
+          pb = (-sq[k] - sub * pb) * inv;
+          cr[k] = cp;
+          pav[k] = pa;
+          pbv[k] = pb;
+        }
+        for (int k = i1 - 1; k >= i0; --k) {
+          pav[k] -= cr[k] * pav[k + 1];
+          pbv[k] -= cr[k] * pbv[k + 1];
+        }
+      }
       for (int k = i0; k <= i1; ++k) {
-        const double pa = pL - q0a * cr[k] + um * crh[k], pb = crs[k] - q0b * cr[k];
-        pav[k] = pa;
-        pbv[k] = pb;
+        const double pa = pav[k], pb = pbv[k];
         if (kLoad) {
           if (!kReynolds && cav[k]) {  // Half-Sommerfeld: the load at the cavity's pressure
             l0 += wv[k] * bound[k];

@@ -21,8 +21,10 @@
 //   iteration is finite and stays robust as the film thins to the roughness (the conductances
 //   h^3 only rescale rows). The tridiagonal system of each run of free cells is solved in flux
 //   form (the face fluxes follow from the run's first one by the cells' mass balances, the
-//   pressures from the fluxes by running sums of the faces' resistances 1/K): the same
-//   equations as the Thomas algorithm's, without its chain of dependent divisions. For a
+//   pressures from the fluxes by running sums of the faces' resistances 1/K, the Couette
+//   fluxes taken relative to that of the least gap): the same equations as the Thomas
+//   algorithm's, without its chain of dependent divisions; a run whose resistances span more
+//   than 1e10 (faces deep in asperity contact beside open ones) by Thomas. For a
 //   given load the squeeze velocity is one more unknown, linear on each active set; a
 //   bisection on it (the load is monotone in it) is the fallback.
 // Cavity pressure: downstream of the minimum film (in the direction the liner carries the oil)
@@ -211,6 +213,7 @@ class ReynoldsFilm {
   double z0_ = 0.0, width_ = 0.0, dz_ = 0.0;  // dz_: the widest cell
   std::vector<double> z_node_, recess_node_, h_node_, h_nom_, dhT_node_;
   double h_min_ = 0.0, z_min_ = 0.0;
+  double h_least_ = 0.0;  // the smallest of h_node_ (the flux form's reference gap)
   // The untwisted-or-twisted face shape above its minimum at the nodes, for twist_.
   std::vector<double> shape_;
   double twist_ = 0.0, shape_z_min_ = 0.0;

@@ -3,6 +3,7 @@
 // pad, the pure squeeze of a parabola; each with its observed order of convergence.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numbers>
@@ -367,6 +368,48 @@ TEST(Squeeze, ParabolaLoadConvergesAtSecondOrder) {
   const FilmSolution sep = film.solve_with_squeeze(sliding(CavitationCondition::Reynolds, 0.0), -V);
   EXPECT_LE(sep.load_N_per_m, 0.0);
   for (double p : film.pressure_Pa()) EXPECT_GE(p, -1e-9);
+}
+
+// A flat face in any state of asperity contact: the gap is the same everywhere, so the film
+// passes the Couette flux unchanged and the discrete pressure is exactly the straight line
+// between the edge pressures (the edge faces are half a cell out), whatever the gap's size.
+// Deep in contact (h_min = -4 sigma: h_T = 7e-6 sigma) the conductances are 3e-16 of a
+// 1 um film's; a solve that forms the pressures from the Couette flux u_m h itself rather
+// than from its differences lost them to round-off (8 Pa of 2e5 at -3 sigma, no convergence
+// at -4 sigma), the rows' Thomas algorithm did not.
+TEST(FlatFace, PressureIsTheEdgePressuresLineAtAnyContact) {
+  const double sigma = 0.3e-6, B = 1.5e-3;
+  const FaceProfile face = flat_face(B);
+  for (int cells : {24, 33}) {
+    ReynoldsFilm film(face, uniform_cell_faces(face, cells), sigma);
+    for (double lambda : {3.0, 0.0, -2.0, -3.0, -4.0}) {
+      film.set_gap(lambda * sigma, 0.0);
+      for (CavitationCondition c : {CavitationCondition::Reynolds,
+                                    CavitationCondition::HalfSommerfeld}) {
+        FilmFlow f;
+        f.sliding_velocity_m_s = -8.0;
+        f.viscosity_Pa_s = 0.008;
+        f.p_bottom_Pa = 3e5;
+        f.p_top_Pa = 1e5;
+        f.reference_split_z_m = 0.6e-3;
+        f.condition = c;
+        const FilmSolution s = film.solve_with_squeeze(f, 0.0);
+        double worst = 0.0;
+        for (int i = 0; i < cells; ++i) {
+          const double line = f.p_bottom_Pa + (f.p_top_Pa - f.p_bottom_Pa) *
+                                                  (film.cell_centre_z_m()[i] - face.bottom_z_m()) / B;
+          worst = std::max(worst, std::abs(film.pressure_Pa()[i] - line));
+        }
+        // Round-off of a sum over the cells: ~1e-16 of the pressures x the cells.
+        EXPECT_LT(worst, 1e-11 * f.p_bottom_Pa) << cells << " cells, h_min " << lambda << " sigma";
+        // The line's load relative to the face-load model's split at z = 0.6 mm:
+        // W = integral (p - p_ref) dz of a line from 3e5 to 1e5 Pa.
+        const double W = 0.5 * (f.p_bottom_Pa + f.p_top_Pa) * B -
+                         (f.p_bottom_Pa * 0.6e-3 + f.p_top_Pa * (B - 0.6e-3));
+        EXPECT_NEAR(s.load_N_per_m, W, 1e-9 * f.p_bottom_Pa * B);
+      }
+    }
+  }
 }
 
 // Twist tilts the film: a flat face twisted by phi > 0 (outer edge lifted) stands off the bore
