@@ -388,6 +388,9 @@ void PackModel::set_geometry(PackRing& pr, std::size_t k) {
         lube::contact_modulus_Pa(r.ring.material.youngs_modulus_Pa, r.ring.material.poisson_ratio,
                                  lc.liner_youngs_modulus_Pa, lc.liner_poisson_ratio);
     fp.asperity.boundary_friction = lc.boundary_friction;
+    // The ring leaves the liner at most by its back clearance (its innermost radius, touching
+    // the bore, over the groove root's): h_min's bound when the radial load vanishes.
+    fp.max_separation_m = r_in - 0.5 * r.ring.groove.root_diameter_m;
     const lube::FaceProfile face =
         r.face_land_width_m > 0.0
             ? lube::land_face(lube::face_profile(cs), r.face_land_width_m, r.face_edge_radius_m)

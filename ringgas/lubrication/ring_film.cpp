@@ -24,9 +24,10 @@ RingFilm::RingFilm(const FaceProfile& profile, const RingFilmParameters& p)
                                       .uniform_share = p.grid_uniform_share}),
             p.asperity.sigma_m) {
   validate(p_.asperity);
-  if (!(p_.separation_time_s > 0.0) || !(p_.friction_velocity_m_s > 0.0))
+  if (!(p_.separation_time_s > 0.0) || !(p_.friction_velocity_m_s > 0.0) ||
+      !(p_.max_separation_m > 0.0))
     throw std::invalid_argument(
-        "RingFilm: separation_time_s and friction_velocity_m_s must be > 0");
+        "RingFilm: separation_time_s, friction_velocity_m_s and max_separation_m must be > 0");
   shifted_.resize(film_.node_gap_m().size());
   asperity_table_.resize(kAsperityTableNodes);
 }
@@ -148,6 +149,13 @@ RingFilmResult RingFilm::film_rates(const RingFilmInputs& in) {
       (std::abs(W) + 1.0) * p_.separation_time_s / film_.average_gap_of(h);
   const FilmSolution s = film_.solve_with_load(flow(in), W - a.load_N_per_m, c);
   RingFilmResult r = assemble(in, s, a, h);
+  const double h_max = p_.max_separation_m;
+  if (r.dh_min_dt_m_s > 0.0 && h > 0.5 * h_max) {  // the travel limit (see ring_film.hpp)
+    const double x = std::min((h - 0.5 * h_max) / (0.5 * h_max), 1.0);
+    const double keep = 1.0 - x * x * (3.0 - 2.0 * x);
+    r.dh_min_dt_m_s = keep > 0.0 ? r.dh_min_dt_m_s * keep : 0.0;
+    r.travel_limited = true;
+  }
   r.separation_damping_N_per_m = -c * std::max(s.squeeze_velocity_m_s, 0.0);
   r.relaxed = std::abs(r.separation_damping_N_per_m) > 0.01 * (std::abs(W) + 1.0);
   last_h_ = h;

@@ -34,6 +34,16 @@
 // N s/m^2 at h = 1 um, W = 300 N/m, against c = 600 N s/m^2 (0.06 %). Reported as
 // separation_damping_N_per_m (= -c max(V, 0)) and `relaxed` when it carries over 1 % of W.
 //
+// Travel limit: where W <= 0 (the gas on the face and below beats the gas behind and the
+// tension: radial collapse) nothing in this inertia-free model stops the ring leaving the
+// liner, and as h grows the film's squeeze resistance vanishes: h_min ran to tens of mm with
+// rates of +-1e9 sigma/s as W flickered around 0 (the shipped 5.4 L case at 5000-6000 rpm,
+// near firing TDC). The ring's radial travel is its back clearance h_max in the groove: a
+// separating rate V > 0 is multiplied by 1 - S(x), S the smoothstep 3x^2 - 2x^3 of
+// x = (h - h_max/2) / (h_max/2) clamped to [0, 1] (continuous with its slope; 0 at h_max).
+// Below h_max/2 (0.15 mm for the shipped top ring, ten times the thickest film of its
+// 2000-4000 rpm cycles) nothing changes.
+//
 // Friction (seed Eq. 37-39): the film's shear on the face (Couette and Poiseuille, with the
 // cavity's streamers) plus boundary friction f_b on the asperity load, opposing the sliding
 // (f_b W_a tanh(U / U_s), U_s = 1 cm/s as the empirical friction's smoothing,
@@ -83,6 +93,10 @@ struct RingFilmParameters {
   CavitationCondition condition = CavitationCondition::Reynolds;
   AsperityParameters asperity;        ///< sigma, E*, f_b, ...
   double separation_time_s = 2.0e-6;  ///< tau of the separation damping (see above)
+  /// The largest h_min [m]: how far the ring can leave the liner (the cycle: its back
+  /// clearance in the groove). A separating dh_min/dt is cut smoothly to 0 over the upper half
+  /// of it (see "Travel limit" above); infinity: none.
+  double max_separation_m = std::numeric_limits<double>::infinity();
   double friction_velocity_m_s = 0.01;
 };
 
@@ -119,6 +133,7 @@ struct RingFilmResult {
   double film_left_on_liner_m = 0.0;  ///< oil the ring leaves behind (its flux / |U|)
   bool starved = false;
   bool relaxed = false;         ///< the separation damping carries > 1 % of W (see above)
+  bool travel_limited = false;  ///< the separating rate cut by max_separation_m (see above)
   bool no_equilibrium = false;  ///< solve_ring_film: W not reached in [-3, 1e4] sigma
   int iterations = 0;           ///< active-set steps in total
   [[nodiscard]] double friction_N_per_m() const {

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "mesh/cross_section.hpp"
+#include "mesh/ring_placement.hpp"
 #include "ringgas/cycle_solver.hpp"
 #include "shipped_engine.hpp"
 
@@ -35,6 +37,35 @@ const CycleResult& result() {
 const RingState& at(const CycleResult& r, std::size_t ring, double deg) {
   const double step = 720.0 / static_cast<double>(r.rows.size());
   return r.rows[static_cast<std::size_t>(std::lround(deg / step)) % r.rows.size()].rings[ring];
+}
+
+// At 5000 rpm the top and second rings lose their radial load near firing TDC (the gas below
+// and on the face beats the gas behind them: collapse) and leave the liner. Their films stop
+// at the rings' back clearance in the groove (ring_film.hpp, "Travel limit"); without it they
+// ran to 30-35 mm at +-1e9 sigma/s: 141,667 steps instead of ~17,500, blow-by 3.0 instead of
+// 10.5 mg/cycle (the same case with Eq. 12-13 friction: 10.9) and a negative friction power
+// at 6000 rpm.
+TEST(LubricatedCycle, ACollapsedRingsFilmStopsAtItsBackClearance) {
+  EngineCase e = lubricated();
+  e.speed_rpm = 5000.0;
+  const CycleResult r = run_cycles(e);
+  ASSERT_TRUE(r.converged);
+  for (std::size_t k = 0; k < e.rings.size(); ++k) {
+    const mesh::RingCase& ring = e.rings[k].ring;
+    const mesh::CrossSection cs = mesh::make_cross_section(ring.section);
+    const double r_in = mesh::ring_placement(ring, cs).inner_radius_m +
+                        std::min(cs.inner_top.x(), cs.inner_bottom.x());
+    const double travel = r_in - 0.5 * ring.groove.root_diameter_m;
+    double h_max = 0.0;
+    for (const CycleRow& row : r.rows) h_max = std::max(h_max, row.rings[k].film_h_min_m);
+    EXPECT_LE(h_max, travel * (1.0 + 1e-9)) << "ring " << k;
+    EXPECT_GT(r.friction_power_W[k], 0.0) << "ring " << k;
+  }
+  EXPECT_LT(r.ode.steps, 60000);  // measured 17,526
+  EngineCase off = e;
+  off.lubrication.enabled = false;
+  const double b_off = run_cycles(off).blowby_kg_per_cycle;
+  EXPECT_NEAR(r.blowby_kg_per_cycle / b_off, 1.0, 0.15);  // measured 10.47 / 10.90 mg
 }
 
 TEST(LubricatedCycle, ConvergesAndConservesMass) {

@@ -74,6 +74,41 @@ TEST(RingFilm, QuasiStaticFilmIsTheRestPointOfTheState) {
   }
 }
 
+// The travel limit (ring_film.hpp): a ring whose radial load has vanished (W < 0) leaves the
+// liner; its separating rate is the free film's up to half the travel, falls smoothly (with
+// its slope) to 0 at the travel and stays 0 beyond; an approaching rate is never touched.
+TEST(RingFilm, SeparationStopsAtTheRingsTravel) {
+  const double h_max = 20e-6;
+  RingFilmParameters limited = parameters();
+  limited.max_separation_m = h_max;
+  RingFilm free(shipped_barrel(), parameters()), film(shipped_barrel(), limited);
+  const auto rate = [](RingFilm& f, double h, double W) {
+    RingFilmInputs in = inputs(5.0, 0.008, W);
+    in.h_min_m = h;
+    return film_rates(f, in);
+  };
+  for (double h : {2e-6, 6e-6, 10e-6}) {
+    const RingFilmResult a = rate(free, h, -10.0), b = rate(film, h, -10.0);
+    EXPECT_GT(a.dh_min_dt_m_s, 0.0);
+    EXPECT_EQ(b.dh_min_dt_m_s, a.dh_min_dt_m_s) << h;
+    EXPECT_FALSE(b.travel_limited);
+  }
+  // x = (h - h_max / 2) / (h_max / 2): the kept share 1 - 3 x^2 + 2 x^3.
+  for (double x : {0.25, 0.5, 0.75}) {
+    const double h = 0.5 * h_max * (1.0 + x);
+    const RingFilmResult a = rate(free, h, -10.0), b = rate(film, h, -10.0);
+    EXPECT_NEAR(b.dh_min_dt_m_s / a.dh_min_dt_m_s, 1.0 - x * x * (3.0 - 2.0 * x), 1e-12) << x;
+    EXPECT_TRUE(b.travel_limited);
+  }
+  for (double h : {h_max, 2.0 * h_max, 1e-3}) EXPECT_EQ(rate(film, h, -10.0).dh_min_dt_m_s, 0.0);
+  // Approaching (a load the film at 15 um cannot carry): the free film's rate.
+  EXPECT_LT(rate(film, 15e-6, 300.0).dh_min_dt_m_s, 0.0);
+  EXPECT_EQ(rate(film, 15e-6, 300.0).dh_min_dt_m_s, rate(free, 15e-6, 300.0).dh_min_dt_m_s);
+  RingFilmParameters bad = parameters();
+  bad.max_separation_m = 0.0;
+  EXPECT_THROW(RingFilm(shipped_barrel(), bad), std::invalid_argument);
+}
+
 // Stribeck: at a fixed load and speed, the friction coefficient f = |F| / W against the
 // Hersey number mu U / W starts at the boundary coefficient (asperities carry all), falls
 // through mixed lubrication and rises again once the film carries the load (viscous shear
