@@ -215,14 +215,7 @@ void ReynoldsFilm::set_gap(double h_min, double twist) {
     h_least = std::min(h_least, h_node_[k]);
   }
   h_least_ = h_least;
-  if (cut_ >= 0) {  // the last solve's cut cell back to the grid's
-    const int i = cut_;
-    lo_[i] = zf_[i];
-    hi_[i] = zf_[i + 1];
-    w_[i] = hi_[i] - lo_[i];
-    c_[i] = zc_[i];
-    cut_ = -1;
-  }
+  restore_cut_cell();
   // Per cell: its gaps, d(film volume)/d(h_min) and the viscosity-free conductance of its
   // lower face h^3 / (12 d) and its inverse (prepare() divides by mu; the cut cell and the
   // film's end faces are its own).
@@ -271,6 +264,20 @@ double ReynoldsFilm::gap_at(double z) const {
   return h_node_[k] + t * (h_node_[k + 1] - h_node_[k]);
 }
 
+void ReynoldsFilm::restore_cut_cell() {
+  if (cut_ < 0) return;
+  const int i = cut_;
+  lo_[i] = zf_[i];
+  hi_[i] = zf_[i + 1];
+  w_[i] = hi_[i] - lo_[i];
+  c_[i] = zc_[i];
+  hlo_[i] = h_node_[2 * i];
+  hc_[i] = h_node_[2 * i + 1];
+  hhi_[i] = h_node_[2 * i + 2];
+  sq_[i] = sigma_ > 0.0 ? w_[i] * dhT_node_[2 * i + 1] : w_[i];
+  cut_ = -1;
+}
+
 void ReynoldsFilm::prepare(const FilmFlow& f, double z_in) {
   const double U = f.sliding_velocity_m_s, mu = f.viscosity_Pa_s, top = top_z_m();
   u_m_ = -0.5 * U;
@@ -282,18 +289,7 @@ void ReynoldsFilm::prepare(const FilmFlow& f, double z_in) {
   p_lead_ = U > 0.0 ? f.p_top_Pa : f.p_bottom_Pa;
   // The cells are the grid's but for the inlet cell, cut at z_in when starved (a cell
   // thinner than 1e-6 of its width is dropped: its pressure is the meniscus's).
-  if (cut_ >= 0) {  // the last solve's cut cell back to the grid's
-    const int i = cut_;
-    lo_[i] = zf_[i];
-    hi_[i] = zf_[i + 1];
-    w_[i] = hi_[i] - lo_[i];
-    c_[i] = zc_[i];
-    hlo_[i] = h_node_[2 * i];
-    hc_[i] = h_node_[2 * i + 1];
-    hhi_[i] = h_node_[2 * i + 2];
-    sq_[i] = sigma_ > 0.0 ? w_[i] * dhT_node_[2 * i + 1] : w_[i];
-    cut_ = -1;
-  }
+  restore_cut_cell();
   if (U < 0.0 && z_in > z0_) {
     a_ = cell_at(z_in);
     if (hi_[a_] - z_in < 1e-6 * w_[a_]) ++a_;

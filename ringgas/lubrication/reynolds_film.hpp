@@ -187,6 +187,7 @@ class ReynoldsFilm {
   FilmSolution solve_at_inlet(const FilmFlow& flow, Mode mode, double value, double damping,
                               double z_in, double& inflow);
   void prepare(const FilmFlow& flow, double z_in);
+  void restore_cut_cell();  // the last solve's cut inlet cell back to the grid's
   int active_set(const FilmFlow& flow, Mode mode, double value, double damping, double& V,
                  bool& unbounded);
   template <bool kReynolds, bool kLoad>
