@@ -561,16 +561,9 @@ int ReynoldsFilm::active_set_impl(const FilmFlow& f, double value, double dampin
     }
     // Pressures and the next set.
     double dp_max = 0.0;
-    if (kLoad) {
-      for (int i = a; i <= b; ++i) {
-        pv[i] = pav[i] + V * pbv[i];
-        dp_max = std::max(dp_max, std::abs(pv[i] - bound[i]));
-      }
-    } else {
-      for (int i = a; i <= b; ++i) {
-        pv[i] = pav[i] + value * pbv[i];
-        dp_max = std::max(dp_max, std::abs(pv[i] - bound[i]));
-      }
+    for (int i = a; i <= b; ++i) {
+      pv[i] = pav[i] + V * pbv[i];
+      dp_max = std::max(dp_max, std::abs(pv[i] - bound[i]));
     }
     const double tol_p = 1e-12 * std::max(p_scale, dp_max);
     bool changed = false, added = false;
@@ -812,6 +805,10 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
       const int i1 = e - dir, i2 = e;
       const double face = down ? lo_[i1] : hi_[i1];
       const double far = down ? lo_[i2] : hi_[i2];
+      // The face, the next cell's far face and (uncut) the centre are nodes: read, not
+      // interpolated.
+      const int nf = down ? 2 * i1 : 2 * i1 + 2, nfar = down ? 2 * i2 : 2 * i2 + 2;
+      const bool face_node = z_node_[nf] == face, far_node = z_node_[nfar] == far;
       z_c = face;
       if (!reynolds) {
         // Half-Sommerfeld: the Sommerfeld pressure crosses p_c linearly between the centres.
@@ -820,10 +817,6 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
       } else if (U != 0.0) {
         const double q_f = down ? -K_[i1] * (p_[i1] - p_[i2]) + u_m_ * hlo_[i1]
                                 : -K_[i1 + 1] * (p_[i2] - p_[i1]) + u_m_ * hhi_[i1];
-        // The face, the next cell's far face and (uncut) the centre are nodes: read, not
-        // interpolated.
-        const int nf = down ? 2 * i1 : 2 * i1 + 2, nfar = down ? 2 * i2 : 2 * i2 + 2;
-        const bool face_node = z_node_[nf] == face, far_node = z_node_[nfar] == far;
         const double Vf = sigma_ > 0.0 ? V * (face_node ? dhT_node_[nf] : dhT_at(face)) : V;
         const auto psi = [&](double z) { return u_m_ * gap_at(z) - q_f + Vf * (z - face); };
         const auto psi_node = [&](int k) {
@@ -864,12 +857,9 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
       // Between the last full centre and z_c the film is full: correct the midpoint sum for
       // the half cell beyond the centre and the part of the next cell the film still fills.
       const double half = std::abs(face - c_[i1]);
-      {
-        const int nf = down ? 2 * i1 : 2 * i1 + 2;
-        couette -= i1 != cut_ && z_node_[nf] == face
-                       ? inv_h(h_node_[nf], hc_[i1], half)
-                       : full_integral(std::min(face, c_[i1]), std::max(face, c_[i1]));
-      }
+      couette -= i1 != cut_ && face_node
+                     ? inv_h(h_node_[nf], hc_[i1], half)
+                     : full_integral(std::min(face, c_[i1]), std::max(face, c_[i1]));
       const double lf = std::abs(z_c - c_[i1]);
       couette += full_integral(std::min(z_c, c_[i1]), std::max(z_c, c_[i1]));
       h_c = gap_at(z_c);
