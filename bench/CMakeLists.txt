@@ -25,3 +25,7 @@ target_link_libraries(lubrication_bench PRIVATE ringtwist::ringgas benchmark::be
 add_executable(deactivation_bench deactivation_bench.cpp)
 target_link_libraries(deactivation_bench PRIVATE ringtwist::io benchmark::benchmark ringtwist::options)
 target_compile_definitions(deactivation_bench PRIVATE RINGTWIST_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+
+# Not a timing benchmark: the film's load and friction against the cells (docs/lubrication.md).
+add_executable(film_grid_study film_grid_study.cpp)
+target_link_libraries(film_grid_study PRIVATE ringtwist::io ringtwist::options)
