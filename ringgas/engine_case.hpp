@@ -88,8 +88,8 @@ struct LubricationCase {
   double liner_youngs_modulus_Pa = 110e9, liner_poisson_ratio = 0.26;  ///< grey iron liner
   double boundary_friction = 0.1;                                      ///< f_b on the asperity load
   int cells = 32;  ///< finite volumes on a face (docs/lubrication.md "Cells")
-  /// Graded cells (film_grid.hpp: toward where the face's gap changes fast, h_ref = 2 sigma,
-  /// half the cells even) or equal ones.
+  /// Graded cells (film_grid.hpp: toward where the face's gap changes fast, h_ref = sigma /
+  /// 10, half the cells even) or equal ones.
   bool graded_grid = true;
   lube::CavitationCondition condition = lube::CavitationCondition::Reynolds;
   /// Oil on the liner ahead of every ring [m]; infinity: fully flooded (the seed).

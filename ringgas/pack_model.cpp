@@ -14,9 +14,13 @@ namespace ringtwist::ringgas {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-// The film's graded grid (film_grid.hpp, docs/lubrication.md "Cells"): h_ref = 2 sigma, half
-// of the cells even.
-constexpr double kGridReferenceRoughness = 2.0;
+// The film's graded grid (film_grid.hpp, docs/lubrication.md "Cells"): h_ref = sigma / 10,
+// half of the cells even. The grading's reference film sets how far the cells crowd toward an
+// edge radius's tangency with a land, where the oil ring's wedge and rupture sit within a few
+// um and the gap changes by a fraction of sigma: at 32 cells the cycle's minimum films are
+// within 0.8 % (oil ring) and 0.2 % (top ring) of 192 cells with sigma / 10, 14 % and 0.7 %
+// with 2 sigma (the grid used before; tests/ringgas/lubricated_cycle_grid_test.cpp).
+constexpr double kGridReferenceRoughness = 0.1;
 constexpr double kGridUniformShare = 0.5;
 
 int vertex_index(const std::vector<mesh::Point2>& poly, const mesh::Point2& p) {
@@ -87,9 +91,9 @@ std::vector<double> PackModel::initial_state() {
     for (std::size_t k = 0; k < rings_.size(); ++k) {
       const PackRing& pr = rings_[k];
       const FaceLoads L = pr.face_loads({p_[pr.above], p_[pr.below], p_[pr.behind]});
-      const lube::RingFilmResult fr = lube::solve_ring_film(
-          *pr.film, film_inputs(k, piston_distance_m(e_.crank, 0.0), 0.0, 0.0, 0.0,
-                                L.inward_line_load_N_per_m));
+      const lube::RingFilmResult fr =
+          lube::solve_ring_film(*pr.film, film_inputs(k, piston_distance_m(e_.crank, 0.0), 0.0, 0.0,
+                                                      0.0, L.inward_line_load_N_per_m));
       y[layout_.ring_film[k]] = fr.h_min_m / pr.roughness_m;
     }
   }

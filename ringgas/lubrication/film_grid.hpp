@@ -12,8 +12,9 @@
 // The graded grid equidistributes the density
 //   rho(z) = beta / W + (1 - beta) [|r'| / (r + h_ref) + sqrt(|r''| / (r + h_ref))] / F,
 // F the integral of the bracket over the face, r the face's recess (face_profile.hpp), W its
-// width, h_ref a reference film (a few times the roughness: the thinnest films the face runs
-// on) and beta the share of cells spread evenly (the flat parts). The bracket is 1 / L of the
+// width, h_ref a reference film (the smaller, the more the cells crowd where the gap is least
+// and bends: the cycle takes a tenth of the roughness, docs/lubrication.md "Cells") and beta
+// the share of cells spread evenly (the flat parts). The bracket is 1 / L of the
 // untwisted face's gap h_ref + r, L the length over which it changes by a factor e: the first
 // term where the face converges (on a monotone stretch its cells are uniform in ln(r + h_ref),
 // each spanning the same factor of gap), the second where it bends (the barrel's apex, an edge
