@@ -3,10 +3,11 @@
 // uniform, the pack model's grading) at 8 ... 128 cells against the same grid at 1024 cells.
 // Per ring and state (h_min = 1 and 3 sigma; U = +8 and -8 m/s; mu = 10 mPa s; 3 bar above the
 // face, 1 bar below; dh_min/dt = 0) it prints the 1024-cell load W [N/m] and friction F [N/m]
-// and, per cell count, their relative errors W/F. What it shows (docs/lubrication.md "Cost"):
-// errors that shrink smoothly with the cells come from the profile's resolution; errors that
-// change sign from one count to the next come from the rupture point, which the active set
-// places on a cell centre (the oil ring's land: +-100 % below 32 cells).
+// and, per cell count, their relative errors W/F (docs/lubrication.md "Cost", session 7: the
+// taper's shrink smoothly; the oil ring's land's change sign and size from one count to the
+// next below 32 cells, where its wedge and rupture fall among the cells near the edge radius's
+// tangency: +22 % at 24 cells, +3 % at 32 on the shipped case; with the 2 sigma grading used
+// before, -15 % at 32).
 //   build/bin/film_grid_study cases/engine_5p4_v8_2000rpm_lubricated.toml
 #include <cstdio>
 #include <exception>
