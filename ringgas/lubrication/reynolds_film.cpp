@@ -708,11 +708,47 @@ double ReynoldsFilm::full_integral(double za, double zb) const {
   return sum_pieces(za, zb, [](double h0, double h1, double L) { return inv_h(h0, h1, L); });
 }
 
+double ReynoldsFilm::streamer_piece(double h0, double h1, double h_c, double L) {
+  return h0 >= h_c && h1 >= h_c ? h_c * L / (h0 * h1)
+                                : std::min(1.0, 2.0 * h_c / (h0 + h1)) * inv_h(h0, h1, L);
+}
+
 double ReynoldsFilm::streamer_integral(double za, double zb, double h_c) const {
   return sum_pieces(za, zb, [h_c](double h0, double h1, double L) {
-    return h0 >= h_c && h1 >= h_c ? h_c * L / (h0 * h1)
-                                  : std::min(1.0, 2.0 * h_c / (h0 + h1)) * inv_h(h0, h1, L);
+    return streamer_piece(h0, h1, h_c, L);
   });
+}
+
+// node_interval(z) for z in [z_node_[k0], z_node_[k0 + 3]] (no search; the same k).
+int ReynoldsFilm::node_in(int k0, double z) const {
+  int k = k0;
+  while (k < k0 + 3 && k < 2 * n_ - 1 && z_node_[k + 1] <= z) ++k;
+  return k;
+}
+
+// sum_pieces(za, zb, f) for za <= zb within nodes k0 ... k0 + 3: the same pieces and sums.
+template <class Piece>
+double ReynoldsFilm::sum_nodes(int k0, double za, double zb, Piece f) const {
+  double sum = 0.0;
+  double z = za;
+  int k = node_in(k0, za);
+  double h0 = gap_in(k, za);
+  for (; zb - z > 1e-15 * dz_; ++k) {
+    double zn, h1;
+    if (z_node_[k + 1] < zb) {
+      zn = z_node_[k + 1];
+      h1 = h_node_[k + 1];
+    } else {
+      zn = zb;
+      h1 = gap_in(k, zb);
+    }
+    if (zn > z) sum += f(h0, h1, zn - z);
+    if (zn > z) {
+      z = zn;
+      h0 = h1;
+    }
+  }
+  return sum;
 }
 
 FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double& inflow) {
@@ -801,6 +837,8 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
     int e = i;
     while (e != stop && !cavf[e]) e += dir;
     double z_c = kInf;  // rupture inside the next (cavitated) cell, if located
+    bool first_done = false;       // the next cell's streamers summed with z_c (fast path)
+    double first_streamers = 0.0;
     if (e != i && e != stop) {
       const int i1 = e - dir, i2 = e;
       const double face = down ? lo_[i1] : hi_[i1];
@@ -857,12 +895,28 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
       // Between the last full centre and z_c the film is full: correct the midpoint sum for
       // the half cell beyond the centre and the part of the next cell the film still fills.
       const double half = std::abs(face - c_[i1]);
-      couette -= i1 != cut_ && face_node
-                     ? inv_h(h_node_[nf], hc_[i1], half)
-                     : full_integral(std::min(face, c_[i1]), std::max(face, c_[i1]));
       const double lf = std::abs(z_c - c_[i1]);
-      couette += full_integral(std::min(z_c, c_[i1]), std::max(z_c, c_[i1]));
-      h_c = gap_at(z_c);
+      if (i1 != cut_ && i2 != cut_ && face_node && far_node) {
+        // The end centre, the face, the next centre and its far face are four consecutive
+        // nodes, k0 ... k0 + 3 upward: the integrals as full_integral() and gap_at() take
+        // them (the same pieces, sums and interpolation), without a search.
+        const int k0 = down ? nfar : 2 * i1 + 1;
+        couette -= inv_h(h_node_[nf], hc_[i1], half);
+        couette += sum_nodes(k0, std::min(z_c, c_[i1]), std::max(z_c, c_[i1]),
+                             [](double h0, double h1, double L) { return inv_h(h0, h1, L); });
+        h_c = gap_in(node_in(k0, z_c), z_c);
+        first_streamers = sum_nodes(k0, std::min(far, z_c), std::max(far, z_c),
+                                    [h_c](double h0, double h1, double L) {
+                                      return streamer_piece(h0, h1, h_c, L);
+                                    });
+        first_done = true;
+      } else {
+        couette -= i1 != cut_ && face_node
+                       ? inv_h(h_node_[nf], hc_[i1], half)
+                       : full_integral(std::min(face, c_[i1]), std::max(face, c_[i1]));
+        couette += full_integral(std::min(z_c, c_[i1]), std::max(z_c, c_[i1]));
+        h_c = gap_at(z_c);
+      }
       if (U != 0.0 && !std::isfinite(r.rupture_z_m)) r.rupture_z_m = z_c;
       r.wetted_width_m += lf - half;
     }
@@ -871,7 +925,9 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
     int q = e;
     while (q != stop && cavf[q]) q += dir;
     for (int j = e; j != q; j += dir) {
-      if (j == e && std::isfinite(z_c)) {
+      if (j == e && first_done) {
+        couette += first_streamers;
+      } else if (j == e && std::isfinite(z_c)) {
         const double far = down ? lo_[j] : hi_[j];
         couette += streamer_integral(std::min(far, z_c), std::max(far, z_c), h_c);
       } else if (j == cut_) {

@@ -206,6 +206,10 @@ class ReynoldsFilm {
   double sum_pieces(double za, double zb, Piece f) const;
   [[nodiscard]] double full_integral(double za, double zb) const;
   [[nodiscard]] double streamer_integral(double za, double zb, double h_c) const;
+  static double streamer_piece(double h0, double h1, double h_c, double L);
+  [[nodiscard]] int node_in(int k0, double z) const;
+  template <class Piece>
+  double sum_nodes(int k0, double za, double zb, Piece f) const;
   [[nodiscard]] double dhT_at(double z) const;
 
   int n_ = 0;
