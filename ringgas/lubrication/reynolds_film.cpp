@@ -674,12 +674,13 @@ double ReynoldsFilm::gap_in(int k, double z) const {
 }
 
 // The node intervals' pieces of [za, zb] (za <= zb) with the gap at their ends: f(h0, h1, L)
-// summed (the gap is linear between nodes; interior ends are nodes, read, not interpolated).
+// summed (the gap is linear between nodes; interior ends are nodes, read, not interpolated),
+// from node interval k, the one holding za (node_interval(za), or node_in() where the nodes
+// around are known).
 template <class Piece>
-double ReynoldsFilm::sum_pieces(double za, double zb, Piece f) const {
+double ReynoldsFilm::sum_from(int k, double za, double zb, Piece f) const {
   double sum = 0.0;
   double z = za;
-  int k = node_interval(za);
   double h0 = gap_in(k, za);
   const int last = 2 * n_;  // the last node
   for (; zb - z > 1e-15 * dz_; ++k) {
@@ -703,6 +704,11 @@ double ReynoldsFilm::sum_pieces(double za, double zb, Piece f) const {
   return sum;
 }
 
+template <class Piece>
+double ReynoldsFilm::sum_pieces(double za, double zb, Piece f) const {
+  return sum_from(node_interval(za), za, zb, f);
+}
+
 // integral of dz / h over [za, zb] (za <= zb) of the gap linear between nodes.
 double ReynoldsFilm::full_integral(double za, double zb) const {
   return sum_pieces(za, zb, [](double h0, double h1, double L) { return inv_h(h0, h1, L); });
@@ -724,31 +730,6 @@ int ReynoldsFilm::node_in(int k0, double z) const {
   int k = k0;
   while (k < k0 + 3 && k < 2 * n_ - 1 && z_node_[k + 1] <= z) ++k;
   return k;
-}
-
-// sum_pieces(za, zb, f) for za <= zb within nodes k0 ... k0 + 3: the same pieces and sums.
-template <class Piece>
-double ReynoldsFilm::sum_nodes(int k0, double za, double zb, Piece f) const {
-  double sum = 0.0;
-  double z = za;
-  int k = node_in(k0, za);
-  double h0 = gap_in(k, za);
-  for (; zb - z > 1e-15 * dz_; ++k) {
-    double zn, h1;
-    if (z_node_[k + 1] < zb) {
-      zn = z_node_[k + 1];
-      h1 = h_node_[k + 1];
-    } else {
-      zn = zb;
-      h1 = gap_in(k, zb);
-    }
-    if (zn > z) sum += f(h0, h1, zn - z);
-    if (zn > z) {
-      z = zn;
-      h0 = h1;
-    }
-  }
-  return sum;
 }
 
 FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double& inflow) {
@@ -902,13 +883,15 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
         // them (the same pieces, sums and interpolation), without a search.
         const int k0 = down ? nfar : 2 * i1 + 1;
         couette -= inv_h(h_node_[nf], hc_[i1], half);
-        couette += sum_nodes(k0, std::min(z_c, c_[i1]), std::max(z_c, c_[i1]),
-                             [](double h0, double h1, double L) { return inv_h(h0, h1, L); });
+        const double za = std::min(z_c, c_[i1]);
+        couette += sum_from(node_in(k0, za), za, std::max(z_c, c_[i1]),
+                            [](double h0, double h1, double L) { return inv_h(h0, h1, L); });
         h_c = gap_in(node_in(k0, z_c), z_c);
-        first_streamers = sum_nodes(k0, std::min(far, z_c), std::max(far, z_c),
-                                    [h_c](double h0, double h1, double L) {
-                                      return streamer_piece(h0, h1, h_c, L);
-                                    });
+        const double zs = std::min(far, z_c);
+        first_streamers = sum_from(node_in(k0, zs), zs, std::max(far, z_c),
+                                   [h_c](double h0, double h1, double L) {
+                                     return streamer_piece(h0, h1, h_c, L);
+                                   });
         first_done = true;
       } else {
         couette -= i1 != cut_ && face_node

@@ -209,7 +209,7 @@ class ReynoldsFilm {
   static double streamer_piece(double h0, double h1, double h_c, double L);
   [[nodiscard]] int node_in(int k0, double z) const;
   template <class Piece>
-  double sum_nodes(int k0, double za, double zb, Piece f) const;
+  double sum_from(int k, double za, double zb, Piece f) const;
   [[nodiscard]] double dhT_at(double z) const;
 
   int n_ = 0;
