@@ -45,6 +45,22 @@ const RingState& at(const CycleResult& r, std::size_t ring, double deg) {
 // ran to 30-35 mm at +-1e9 sigma/s: 141,667 steps instead of ~17,500, blow-by 3.0 instead of
 // 10.5 mg/cycle (the same case with Eq. 12-13 friction: 10.9) and a negative friction power
 // at 6000 rpm.
+// The case across the speed range: every point converges and conserves mass. At 3000, 3250,
+// 4000 and 4250 rpm the oil ring used to chatter at a flank and stop the run (100,000 events at
+// one time): it had sunk into the flank unseen after a small rebound, and coming out (the gap
+// opening) it was taken for an impact whose rebound sent it back in, the force pulling away
+// at ~1e-7 N (pack_model.cpp, on_roots()).
+TEST(LubricatedCycle, RunsAcrossTheSpeedRange) {
+  for (double rpm : {1000.0, 3000.0, 3250.0, 4000.0, 4250.0}) {
+    EngineCase e = lubricated();
+    e.speed_rpm = rpm;
+    CycleResult r;
+    ASSERT_NO_THROW(r = run_cycles(e)) << rpm << " rpm";
+    EXPECT_TRUE(r.converged) << rpm << " rpm";
+    EXPECT_LT(r.mass_residual_rel, 1e-9) << rpm << " rpm";
+  }
+}
+
 TEST(LubricatedCycle, ACollapsedRingsFilmStopsAtItsBackClearance) {
   EngineCase e = lubricated();
   e.speed_rpm = 5000.0;
