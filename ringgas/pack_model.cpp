@@ -312,6 +312,7 @@ bool PackModel::on_roots(double t, std::vector<double>& y, const std::vector<int
       const bool lower = fired[2 * k] != 0;
       const double Q = lower ? Q_low : Q_up;
       x = lower ? 0.0 : pr.clearance_m;
+      const bool pushed_in = lower ? F <= Q : -F <= Q;
       if (lower ? v > 0.0 : v < 0.0) {
         // The gap opens: the ring comes out of the flank it sank into unseen (its return to
         // the flank right after a small rebound is missed, the gap restarting at zero). It was
@@ -319,14 +320,12 @@ bool PackModel::on_roots(double t, std::vector<double>& y, const std::vector<int
         // its rebound sent it back in, and with the force pulling away at ~1e-7 N it chattered
         // at the flank without end (100,000 events at one time: the lubricated case's oil ring
         // at 4 of 19 speeds from 1000 to 6000 rpm).
-        const bool pushed = lower ? F <= Q : -F <= Q;
-        if (pushed) seat_[k] = lower ? Seat::Lower : Seat::Upper;
+        if (pushed_in) seat_[k] = lower ? Seat::Lower : Seat::Upper;
         v = 0.0;
         changed = true;
         continue;
       }
       const double rebound = -e * v;  // Eq. 16
-      const bool pushed_in = lower ? F <= Q : -F <= Q;
       ImpactEvent ev{static_cast<int>(k), omega_ * t * 180.0 / kPi, lower, v, rebound, false};
       if (std::abs(rebound) < kStickVelocity_m_s && pushed_in) {
         seat_[k] = lower ? Seat::Lower : Seat::Upper;

@@ -877,12 +877,14 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
       // the half cell beyond the centre and the part of the next cell the film still fills.
       const double half = std::abs(face - c_[i1]);
       const double lf = std::abs(z_c - c_[i1]);
+      couette -= i1 != cut_ && face_node
+                     ? inv_h(h_node_[nf], hc_[i1], half)
+                     : full_integral(std::min(face, c_[i1]), std::max(face, c_[i1]));
       if (i1 != cut_ && i2 != cut_ && face_node && far_node) {
         // The end centre, the face, the next centre and its far face are four consecutive
         // nodes, k0 ... k0 + 3 upward: the integrals as full_integral() and gap_at() take
         // them (the same pieces, sums and interpolation), without a search.
         const int k0 = down ? nfar : 2 * i1 + 1;
-        couette -= inv_h(h_node_[nf], hc_[i1], half);
         const double za = std::min(z_c, c_[i1]);
         couette += sum_from(node_in(k0, za), za, std::max(z_c, c_[i1]),
                             [](double h0, double h1, double L) { return inv_h(h0, h1, L); });
@@ -894,9 +896,6 @@ FilmSolution ReynoldsFilm::post(const FilmFlow& f, double V, double z_in, double
                                    });
         first_done = true;
       } else {
-        couette -= i1 != cut_ && face_node
-                       ? inv_h(h_node_[nf], hc_[i1], half)
-                       : full_integral(std::min(face, c_[i1]), std::max(face, c_[i1]));
         couette += full_integral(std::min(z_c, c_[i1]), std::max(z_c, c_[i1]));
         h_c = gap_at(z_c);
       }

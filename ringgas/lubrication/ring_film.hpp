@@ -70,9 +70,8 @@
 // h ~ sigma carries its load on the last ~10 um of its edge radii, which equal cells do not
 // resolve (docs/lubrication.md "Cells": friction power per ring within 0.02 %, 0.03 % and 2 %
 // of 192 cells, the cycle's minimum films within 0.2 %, 0.01 % and 0.8 %). Over the shipped
-// rings' driver cycle 24 equal cells keep the top ring's minimum
-// film and friction power within 1 % of 320 cells and the taper's friction power within 4 %
-// (40 cells: 0.5 % and 2 %). Against the closed forms (tests) the load errors are ~1.5e-2
+// rings' driver cycle 24 equal cells keep the top ring's minimum film and friction power
+// within 1 % of 320 cells and the taper's friction power within 4 % (40 cells: 0.5 % and 2 %). Against the closed forms (tests) the load errors are ~1.5e-2
 // (Half-Sommerfeld, tilted pad) and ~5e-3 (Reynolds) at 20 cells, 4e-3 and 4e-4 at 40: use 40
 // or more for studies of the film itself.
 #include <limits>

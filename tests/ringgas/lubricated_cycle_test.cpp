@@ -39,12 +39,6 @@ const RingState& at(const CycleResult& r, std::size_t ring, double deg) {
   return r.rows[static_cast<std::size_t>(std::lround(deg / step)) % r.rows.size()].rings[ring];
 }
 
-// At 5000 rpm the top and second rings lose their radial load near firing TDC (the gas below
-// and on the face beats the gas behind them: collapse) and leave the liner. Their films stop
-// at the rings' back clearance in the groove (ring_film.hpp, "Travel limit"); without it they
-// ran to 30-35 mm at +-1e9 sigma/s: 141,667 steps instead of ~17,500, blow-by 3.0 instead of
-// 10.5 mg/cycle (the same case with Eq. 12-13 friction: 10.9) and a negative friction power
-// at 6000 rpm.
 // The case across the speed range: every point converges and conserves mass. At 3000, 3250,
 // 4000 and 4250 rpm the oil ring used to chatter at a flank and stop the run (100,000 events at
 // one time): it had sunk into the flank unseen after a small rebound, and coming out (the gap
@@ -61,6 +55,12 @@ TEST(LubricatedCycle, RunsAcrossTheSpeedRange) {
   }
 }
 
+// At 5000 rpm the top and second rings lose their radial load near firing TDC (the gas below
+// and on the face beats the gas behind them: collapse) and leave the liner. Their films stop
+// at the rings' back clearance in the groove (ring_film.hpp, "Travel limit"); without it they
+// ran to 30-35 mm at +-1e9 sigma/s: 141,667 steps instead of ~17,500, blow-by 3.0 instead of
+// 10.5 mg/cycle (the same case with Eq. 12-13 friction: 10.9) and a negative friction power
+// at 6000 rpm.
 TEST(LubricatedCycle, ACollapsedRingsFilmStopsAtItsBackClearance) {
   EngineCase e = lubricated();
   e.speed_rpm = 5000.0;
