@@ -159,12 +159,16 @@ void read_lubrication(TableReader t, ringgas::LubricationCase& l, double stroke_
                       ? ringgas::lube::CavitationCondition::Reynolds
                       : ringgas::lube::CavitationCondition::HalfSommerfeld;
   if (t.has("supply_film_um")) l.supply_film_m = positive(t, "supply_film_um", 1e-6);
+  if (t.has("coupling"))
+    l.staggered_film = t.string("coupling", {"staggered", "monolithic"}) == "staggered";
+  l.film_step_deg = optional_value(t, "film_step_deg", l.film_step_deg);
   for (const auto& [v, key, lo, hi] :
        {std::tuple{l.ring_roughness_m * 1e6, "ring_roughness_um", 0.01, 10.0},
         std::tuple{l.liner_roughness_m * 1e6, "liner_roughness_um", 0.01, 10.0},
         std::tuple{l.liner_youngs_modulus_Pa / 1e9, "liner_youngs_modulus_GPa", 10.0, 500.0},
         std::tuple{l.liner_poisson_ratio, "liner_poisson_ratio", 0.0, 0.5},
-        std::tuple{l.boundary_friction, "boundary_friction", 0.0, 1.0}})
+        std::tuple{l.boundary_friction, "boundary_friction", 0.0, 1.0},
+        std::tuple{l.film_step_deg, "film_step_deg", 0.01, 2.0}})
     if (!(v >= lo && v <= hi))
       t.fail(key, "must be in [" + number_text(lo) + ", " + number_text(hi) + "], got " +
                       number_text(v));

@@ -89,6 +89,7 @@ CycleResult CycleStepper::run(const CycleStart& start, bool record_rows, double 
   model.set_seats(start.seats);
   std::vector<double> y = start.state;
   net.reset_cumulative(y.data());
+  model.restart_films();
   ode.reset(t0, y);
   ode.set_stop_time(t1);
   model.impacts().clear();
@@ -116,6 +117,7 @@ CycleResult CycleStepper::run(const CycleStart& start, bool record_rows, double 
   } else {
     y = ode.advance_to(t1);
   }
+  model.store_film_states(t1, y);
   // Mass balance of the interval.
   double net_in = 0.0, gross = 0.0, to_crankcase = 0.0;
   for (int j = 0; j < net.path_count(); ++j) {

@@ -94,6 +94,12 @@ struct LubricationCase {
   lube::CavitationCondition condition = lube::CavitationCondition::Reynolds;
   /// Oil on the liner ahead of every ring [m]; infinity: fully flooded (the seed).
   double supply_film_m = std::numeric_limits<double>::infinity();
+  /// How the films' h_min is integrated with the cycle (docs/lubrication.md "Staggered film"):
+  /// on its own crank-angle grid of film_step_deg with BDF2, the cycle's right-hand sides
+  /// interpolating it (staggered, film_track.hpp), or as CVODE states solved in every
+  /// right-hand side (monolithic: the reference, ~2.5x slower).
+  bool staggered_film = true;
+  double film_step_deg = 0.5;  ///< the staggered film's step [crank deg]
 };
 
 /// Where the chamber pressure comes from: a measured or simulated trace, used as is at any

@@ -48,6 +48,12 @@ int rhs_callback(realtype t, N_Vector y, N_Vector ydot, void* data) {
 int root_callback(realtype t, N_Vector y, realtype* g, void* data) {
   auto* m = static_cast<OdeIntegrator::Impl*>(data);
   try {
+    // CVODE evaluates g at the end of every step (t = its current time, y the step's
+    // solution) before it looks for roots inside the step, and at interpolated points
+    // during that search: the first are the system's step ends (OdeSystem::after_step).
+    realtype t_now = 0.0;
+    if (CVodeGetCurrentTime(m->cvode, &t_now) == CV_SUCCESS && t == t_now)
+      m->system->after_step(t, N_VGetArrayPointer(y));
     m->system->roots(t, N_VGetArrayPointer(y), g);
     return 0;
   } catch (...) {
@@ -225,6 +231,7 @@ OdeIntegrator::OdeIntegrator(OdeSystem& system, const OdeOptions& o, double t0,
     check(CVodeSetNonlinConvCoef(m.cvode, o.nonlinear_convergence), "CVodeSetNonlinConvCoef");
   if (system.root_count() > 0)
     check(CVodeRootInit(m.cvode, system.root_count(), root_callback), "CVodeRootInit");
+  system.on_restart(t0, y0.data());
 }
 
 OdeIntegrator::~OdeIntegrator() = default;
@@ -242,6 +249,7 @@ void OdeIntegrator::reset(double t, const std::vector<double>& y) {
   ++m.extra.restarts;
   t_ = t;
   y_ = y;
+  m.system->on_restart(t, y.data());
   if (t_stop_ > t)
     check(CVodeSetStopTime(m.cvode, t_stop_), "CVodeSetStopTime");  // ReInit clears it
 }

@@ -26,6 +26,14 @@ class OdeSystem {
                         const std::vector<int>& /*fired*/) {
     return false;
   }
+  /// Called after every completed step with the state at its end (t, y): a system that carries
+  /// state of its own beside the integrator's (the oil films' staggered integration,
+  /// pack_model.hpp) advances it here. Called from the root functions' evaluation at the
+  /// step's end (so only for a system with root_count() > 0), before roots() there; a root
+  /// found inside the step then restarts the integration from it (on_restart()).
+  virtual void after_step(double /*t*/, const double* /*y*/) {}
+  /// Called when the integrator starts or restarts from (t, y) (the start, reset()).
+  virtual void on_restart(double /*t*/, const double* /*y*/) {}
   /// Components that no right-hand side depends on (running integrals such as cumulative
   /// flows): the finite-difference Jacobian skips their (zero) columns.
   [[nodiscard]] virtual std::vector<int> quadrature_components() const { return {}; }

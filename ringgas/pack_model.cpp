@@ -75,6 +75,15 @@ PackModel::PackModel(const EngineCase& e, const PressureTrace& chamber)
           lube::linear_liner_temperature(430.0, 370.0, 2.0 * e.crank.crank_radius_m);
   }
   layout_.size = s;
+  staggered_ = e.lubrication.enabled && e.lubrication.staggered_film;
+  film_step_s_ = e.lubrication.film_step_deg * kPi / 180.0 / omega_;
+  // The nodes the integrator may look back to: two of its longest steps (a root search, an
+  // output row inside the last step).
+  film_kept_s_ = 2.0 * (e.cycle.max_step_deg > 0.0 ? e.cycle.max_step_deg : 5.0) * kPi / 180.0 /
+                     omega_ +
+                 2.0 * film_step_s_;
+  tracks_.assign(rings_.size(), lube::FilmTrack{});
+  samples_.assign(rings_.size(), {});
   seat_.assign(rings_.size(), Seat::Floating);
   film_memory_.assign(rings_.size(), FilmMemory{});
   boundary_p_.assign(static_cast<std::size_t>(net_.node_count()), 0.0);
@@ -166,7 +175,28 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
         L.twisting_moment_Nm + liner_reaction_moment_Nm(pr.geometry, -L.inward_line_load_N_per_m,
                                                         pr.tension_line_load_N_m);
     double friction = 0.0;
-    if (layout_.has_film(k)) {
+    if (layout_.has_film(k) && film_tracked(k, t)) {
+      // The staggered film (film_track.hpp): between its nodes, its boundary friction with
+      // the sliding velocity of now. Nodes are made as the integrator first asks for them
+      // (from the samples of past step ends alone, so the film it sees does not depend on
+      // when they are made).
+      if (t > tracks_[k].last_time_s()) extend_film(k, t);
+      const lube::FilmTrackValues fv = tracks_[k].at(t);
+      const lube::RingFilmParameters& fp = pr.film->parameters();
+      const double shear =
+          fv.hydrodynamic_friction_N_per_m -
+          fp.asperity.boundary_friction * fv.asperity_load_N_per_m *
+              std::tanh(st.sliding_velocity_m_s / fp.friction_velocity_m_s);
+      const double W = pr.tension_line_load_N_m - L.inward_line_load_N_per_m;
+      friction = (shear + fv.pressure_axial_N_per_m) * pr.contact_line_m;
+      M += shear * pr.contact_line_m * pr.contact_lever_m +
+           (fv.load_centre_z_m - pr.geometry.liner_contact.y()) * W * pr.contact_line_m;
+      st.film_h_min_m = fv.h_min_m;
+      st.film_hydrodynamic_load_N_m = fv.hydrodynamic_load_N_per_m;
+      st.film_asperity_load_N_m = fv.asperity_load_N_per_m;
+      st.film_wetted_width_m = fv.wetted_width_m;
+      if (dydt) dydt[layout_.ring_film[k]] = 0.0;
+    } else if (layout_.has_film(k)) {
       // The face's oil film (docs/lubrication.md): its friction replaces Eq. 12-13, and the
       // liner's reaction moves from the contact point to the film's centre of load.
       const int f = layout_.ring_film[k];
@@ -192,11 +222,7 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
           }
         }
       } catch (const std::runtime_error& ex) {
-        char where[96];
-        std::snprintf(where, sizeof where, "\" at %.2f deg, h_min %.3g um)",
-                      std::fmod(omega_ * t * 180.0 / kPi, 720.0), in.h_min_m * 1e6);
-        throw std::runtime_error(ex.what() + (" (oil film of ring \"" + e_.rings[k].name) + where +
-                                 "; try fewer lubrication.cells or a larger face_edge_radius_mm");
+        film_failed(k, t, in.h_min_m, ex);
       }
       friction = (fr.friction_N_per_m() + fr.pressure_axial_N_per_m) * pr.contact_line_m;
       M += fr.friction_N_per_m() * pr.contact_line_m * pr.contact_lever_m +
@@ -442,7 +468,137 @@ lube::RingFilmInputs PackModel::film_inputs(std::size_t k, double s_m, double v_
 std::vector<int> PackModel::quadrature_components() const {
   std::vector<int> q;
   for (int k = layout_.first_cumulative; k < layout_.network_size; ++k) q.push_back(k);
+  if (staggered_)  // held constant: the tracks carry the films (store_film_states())
+    for (int f : layout_.ring_film) q.push_back(f);
   return q;
+}
+
+void PackModel::film_failed(std::size_t k, double t, double h_min_m,
+                            const std::runtime_error& ex) const {
+  char where[96];
+  std::snprintf(where, sizeof where, "\" at %.2f deg, h_min %.3g um)",
+                std::fmod(omega_ * t * 180.0 / kPi, 720.0), h_min_m * 1e6);
+  throw std::runtime_error(ex.what() + (" (oil film of ring \"" + e_.rings[k].name) + where +
+                           "; try fewer lubrication.cells or a larger face_edge_radius_mm");
+}
+
+bool PackModel::film_tracked(std::size_t k, double t) const {
+  return staggered_ && tracks_[k].started() && t >= tracks_[k].first_time_s();
+}
+
+void PackModel::sample_films(double t, const double* y) {
+  boundary_p_[chamber_] = chamber_trace_.pressure_Pa(omega_ * t * 180.0 / kPi);
+  boundary_p_[crankcase_] = e_.crankcase_pressure_Pa;
+  net_.node_states(y, boundary_p_, p_, T_);
+  for (std::size_t k = 0; k < rings_.size(); ++k) {
+    const PackRing& pr = rings_[k];
+    const FaceLoads L = pr.face_loads({p_[pr.above], p_[pr.below], p_[pr.behind]});
+    const FilmSample s{t, p_[pr.above], p_[pr.below],
+                       pr.tension_line_load_N_m - L.inward_line_load_N_per_m,
+                       layout_.has_motion(k) ? y[layout_.velocity(k)] : 0.0};
+    std::vector<FilmSample>& v = samples_[k];
+    while (!v.empty() && v.back().t >= t) v.pop_back();  // a step end past a restart
+    v.push_back(s);
+    if (v.size() > 8) v.erase(v.begin());
+  }
+}
+
+lube::RingFilmInputs PackModel::predicted_film_inputs(std::size_t k, double t) const {
+  // Linear in t through the newest sample and the newest one at least a quarter film step
+  // before it (or the oldest); the groove velocity held (it jumps at impacts).
+  const std::vector<FilmSample>& v = samples_[k];
+  const FilmSample& b = v.back();
+  const FilmSample* a = &v.front();
+  for (std::size_t i = v.size() - 1; i-- > 0;)
+    if (v[i].t <= b.t - 0.25 * film_step_s_) {
+      a = &v[i];
+      break;
+    }
+  const double w = b.t > a->t ? (t - b.t) / (b.t - a->t) : 0.0;
+  auto ahead = [w](double x0, double x1) { return x1 + w * (x1 - x0); };
+  const PackRing& pr = rings_[k];
+  const double theta = omega_ * t;
+  lube::RingFilmInputs in;
+  in.sliding_velocity_m_s = -omega_ * piston_distance_d1(e_.crank, theta) + b.v_ring_m_s;
+  in.p_above_Pa = ahead(a->p_above_Pa, b.p_above_Pa);
+  in.p_below_Pa = ahead(a->p_below_Pa, b.p_below_Pa);
+  in.radial_load_N_per_m = ahead(a->load_N_per_m, b.load_N_per_m);
+  const double x = piston_distance_m(e_.crank, theta) + pr.spec->depth_below_top_ring_m;
+  in.viscosity_Pa_s = lube::viscosity_Pa_s(e_.lubrication.oil, liner_temperature_.at(x));
+  in.supply_film_m = e_.lubrication.supply_film_m;
+  return in;
+}
+
+void PackModel::extend_film(std::size_t k, double t_ahead) {
+  lube::FilmTrack& tr = tracks_[k];
+  while (tr.last_time_s() < t_ahead) {
+    try {
+      tr.step(*rings_[k].film, [this, k](double T) { return predicted_film_inputs(k, T); });
+    } catch (const std::runtime_error& ex) {
+      film_failed(k, tr.last_time_s(), tr.at(tr.last_time_s()).h_min_m, ex);
+    }
+  }
+}
+
+void PackModel::extend_films(double t_ahead) {
+  for (std::size_t k = 0; k < rings_.size(); ++k) extend_film(k, t_ahead);
+}
+
+void PackModel::after_step(double t, const double* y) {
+  if (!staggered_ || !tracks_.front().started()) return;
+  sample_films(t, y);
+  extend_films(t + film_step_s_);
+}
+
+void PackModel::on_restart(double t, const double* y) {
+  if (!staggered_) return;
+  const lube::FilmTrack& first = tracks_.front();
+  if (first.started() && t >= first.first_time_s() && t <= first.last_time_s()) {
+    sample_films(t, y);  // an event: the films go on, predicted from the state after it
+    extend_films(t + film_step_s_);
+    return;
+  }
+  // A start: the films from the state's h_min. A second sample a quarter film step ahead
+  // along the state's rates (explicit Euler; the films solved directly) gives the first
+  // nodes' inputs their slopes (the next step end replaces it).
+  const std::size_t n = static_cast<std::size_t>(layout_.size);
+  std::vector<double> rate(n), ahead(y, y + n);
+  evaluate(t, y, rate.data(), nullptr, nullptr);
+  const double dt = 0.25 * film_step_s_;
+  for (std::size_t i = 0; i < n; ++i) ahead[i] += dt * rate[i];
+  for (auto& v : samples_) v.clear();
+  sample_films(t, y);
+  sample_films(t + dt, ahead.data());
+  for (std::size_t k = 0; k < rings_.size(); ++k) {
+    const double h = rings_[k].roughness_m * y[layout_.ring_film[k]];
+    try {
+      tracks_[k].start(*rings_[k].film, t, h, film_step_s_, film_kept_s_,
+                       predicted_film_inputs(k, t));
+    } catch (const std::runtime_error& ex) {
+      film_failed(k, t, h, ex);
+    }
+  }
+  extend_films(t + film_step_s_);
+}
+
+void PackModel::restart_films() {
+  for (lube::FilmTrack& tr : tracks_) {
+    film_solves_before_ += tr.solves();
+    tr = lube::FilmTrack{};
+  }
+}
+
+void PackModel::store_film_states(double t, std::vector<double>& y) const {
+  if (!staggered_) return;
+  for (std::size_t k = 0; k < rings_.size(); ++k)
+    if (tracks_[k].started())
+      y[layout_.ring_film[k]] = tracks_[k].at(t).h_min_m / rings_[k].roughness_m;
+}
+
+long PackModel::staggered_film_solves() const {
+  long n = film_solves_before_;
+  for (const lube::FilmTrack& tr : tracks_) n += tr.solves();
+  return n;
 }
 
 void PackModel::set_seats(const std::vector<Seat>& seats) {

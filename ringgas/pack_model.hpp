@@ -20,6 +20,7 @@
 #include <memory>
 
 #include "ringgas/gas_network.hpp"
+#include "ringgas/lubrication/film_track.hpp"
 #include "ringgas/lubrication/ring_film.hpp"
 #include "ringgas/ode_integrator.hpp"
 #include "ringgas/ring_dynamics.hpp"
@@ -110,6 +111,20 @@ class PackModel : public OdeSystem {
   bool rhs(double t, const double* y, double* dydt) override;
   void roots(double t, const double* y, double* g) override;
   bool on_roots(double t, std::vector<double>& y, const std::vector<int>& fired) override;
+  /// The staggered films (lubrication.staggered_film): a step end samples the films' inputs
+  /// and makes their nodes up to one film step ahead of it; a restart at a time the films'
+  /// nodes cover (an event) keeps them, any other starts them from the state's h_min.
+  void after_step(double t, const double* y) override;
+  void on_restart(double t, const double* y) override;
+  /// The staggered films' h_min / sigma at t into y's film components (their CVODE
+  /// components stay constant between restarts: the cycle solver stores them at a cycle's
+  /// end). Nothing without staggered films.
+  void store_film_states(double t, std::vector<double>& y) const;
+  /// The next restart starts the staggered films from the state (a new run, e.g. a cycle's
+  /// start, whatever its time).
+  void restart_films();
+  /// Film solves of the staggered films' steps since construction.
+  [[nodiscard]] long staggered_film_solves() const;
 
   /// Derivatives (if dydt), path flows [kg/s] (if mdot) and the rings' loads (if rs) at time t
   /// [s] after TDC of intake.
@@ -153,6 +168,24 @@ class PackModel : public OdeSystem {
   };
   std::vector<FilmMemory> film_memory_;
   void forget_film_results();  ///< the state was changed (an event, a start): no reuse
+
+  // Staggered films (film_track.hpp): per ring its track and the last samples of its inputs
+  // at step ends (t, p above, p below, W, the ring's groove velocity).
+  struct FilmSample {
+    double t = 0.0, p_above_Pa = 0.0, p_below_Pa = 0.0, load_N_per_m = 0.0, v_ring_m_s = 0.0;
+  };
+  bool staggered_ = false;
+  double film_step_s_ = 0.0, film_kept_s_ = 0.0;
+  long film_solves_before_ = 0;  // of the tracks restart_films() dropped
+  std::vector<lube::FilmTrack> tracks_;
+  std::vector<std::vector<FilmSample>> samples_;
+  void sample_films(double t, const double* y);
+  lube::RingFilmInputs predicted_film_inputs(std::size_t k, double t) const;
+  void extend_film(std::size_t k, double t_ahead);
+  void extend_films(double t_ahead);
+  [[nodiscard]] bool film_tracked(std::size_t k, double t) const;
+  [[noreturn]] void film_failed(std::size_t k, double t, double h_min_m,
+                                const std::runtime_error& ex) const;
 
   const EngineCase& e_;
   const PressureTrace& chamber_trace_;

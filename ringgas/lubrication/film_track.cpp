@@ -1,0 +1,214 @@
+#include "ringgas/lubrication/film_track.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace ringtwist::ringgas::lube {
+
+namespace {
+constexpr int kMaxNewton = 80;
+constexpr double kDeepest = 6.0;  // sigma
+// The film's local error per step, relative to (|h| + sigma), and the shortest step (of the
+// nominal one) below which a step is taken regardless (docs/lubrication.md "Staggered film").
+constexpr double kStepTolerance = 2e-3;
+constexpr double kShortestStep = 1.0 / 4096.0;
+// Newton's tolerance on h_min: 1e-5 of (sigma + |h|), a thousandth of BDF2's truncation error
+// at the default step (docs/lubrication.md "Staggered film").
+constexpr double kNewtonTolerance = 1e-5;
+
+FilmTrackValues values_of(const FilmNode& n) {
+  const RingFilmResult& r = n.result;
+  return {n.h_min_m,
+          r.dh_min_dt_m_s,
+          r.hydrodynamic_load_N_per_m,
+          r.asperity_load_N_per_m,
+          r.hydrodynamic_friction_N_per_m,
+          r.pressure_axial_N_per_m,
+          r.load_centre_z_m,
+          r.wetted_width_m};
+}
+
+FilmTrackValues blend(const FilmTrackValues& a, const FilmTrackValues& b, double w) {
+  auto mix = [w](double x, double y) { return x + w * (y - x); };
+  return {mix(a.h_min_m, b.h_min_m),
+          mix(a.dh_min_dt_m_s, b.dh_min_dt_m_s),
+          mix(a.hydrodynamic_load_N_per_m, b.hydrodynamic_load_N_per_m),
+          mix(a.asperity_load_N_per_m, b.asperity_load_N_per_m),
+          mix(a.hydrodynamic_friction_N_per_m, b.hydrodynamic_friction_N_per_m),
+          mix(a.pressure_axial_N_per_m, b.pressure_axial_N_per_m),
+          mix(a.load_centre_z_m, b.load_centre_z_m),
+          mix(a.wetted_width_m, b.wetted_width_m)};
+}
+}  // namespace
+
+double FilmTrack::first_time_s() const { return nodes_.front().t_s; }
+double FilmTrack::last_time_s() const { return node(0).t_s; }
+
+void FilmTrack::start(RingFilm& film, double t_s, double h_min_m, double step_s, double kept_s,
+                      RingFilmInputs in) {
+  if (!(step_s > 0.0)) throw std::invalid_argument("FilmTrack: the film step must be > 0");
+  t0_ = t_s;
+  step_ = step_s;
+  next_step_ = 0.25 * step_s;
+  kept_ = std::max(kept_s, 2.0 * step_s);
+  count_ = 1;
+  in.h_min_m = h_min_m;
+  nodes_.assign(1, FilmNode{});
+  FilmNode& n = nodes_.front();
+  n.t_s = t_s;
+  n.h_min_m = h_min_m;
+  n.result = film.film_rates(in);
+  // The first slope dV/dh by a forward difference.
+  const double sigma = film.parameters().asperity.sigma_m;
+  const double dh = 1e-3 * (sigma + std::abs(h_min_m));
+  in.h_min_m = h_min_m + dh;
+  const double V1 = film.film_rates(in).dh_min_dt_m_s;
+  dV_dh_ = (V1 - n.result.dh_min_dt_m_s) / dh;
+  if (!std::isfinite(dV_dh_)) dV_dh_ = 0.0;
+  solves_ += 2;
+}
+
+bool FilmTrack::solve_step(RingFilm& film, RingFilmInputs& in, double base, double beta_H,
+                           double h, FilmNode& out) {
+  const double sigma = film.parameters().asperity.sigma_m;
+  // The iterates stay within the film's range: no deeper than kDeepest sigma into the
+  // asperities (their pressure there exceeds any ring's load) and no farther than the
+  // film's travel limit.
+  const double h_max = film.parameters().max_separation_m;
+  const double h_lowest = -kDeepest * sigma,
+               h_highest = std::isfinite(h_max) ? std::max(h_max, base) : INFINITY;
+  // (base > h_max only if the last node is past the limit: not from a step of this track.)
+  h = std::clamp(h, h_lowest, h_highest);
+  // Secant-Newton on r(h) = h - base - beta H V(h), safeguarded by the bracket [lo, hi] of
+  // r's sign change: bisection when a secant step leaves it or does not halve it. V may jump
+  // (the film's active set switches between nearby gaps, deep in asperity contact): then r has
+  // no root, and the bracket closing on the jump within the tolerance ends the iteration at
+  // its better end.
+  double slope = std::max(1.0 - beta_H * dV_dh_, 1.0);
+  double h_prev = 0.0, r_prev = 0.0, lo = -INFINITY, hi = INFINITY, width = INFINITY;
+  bool have_prev = false;
+  RingFilmResult res_lo, res_hi;
+  double r_lo = 0.0, r_hi = 0.0;
+  auto accept = [&](double h_acc, const RingFilmResult& res) {
+    out.h_min_m = h_acc;
+    out.result = res;
+    dV_dh_ = (1.0 - slope) / beta_H;
+    return true;
+  };
+  for (int it = 0; it < kMaxNewton; ++it) {
+    in.h_min_m = h;
+    const RingFilmResult res = film.film_rates(in);
+    ++solves_;
+    const double r = h - base - beta_H * res.dh_min_dt_m_s;
+    if (have_prev && h != h_prev) {
+      const double s = (r - r_prev) / (h - h_prev);
+      if (std::isfinite(s) && s > 0.0) slope = s;
+    }
+    const double tol = kNewtonTolerance * (sigma + std::abs(h));
+    if (std::abs(r) / slope <= tol) return accept(h, res);
+    if (r < 0.0 && h > lo) {
+      lo = h;
+      r_lo = r;
+      res_lo = res;
+    }
+    if (r > 0.0 && h < hi) {
+      hi = h;
+      r_hi = r;
+      res_hi = res;
+    }
+    const bool bracketed = std::isfinite(lo) && std::isfinite(hi);
+    if (bracketed && hi - lo <= tol)
+      return -r_lo <= r_hi ? accept(lo, res_lo) : accept(hi, res_hi);
+    double next = std::clamp(h - r / slope, h_lowest, h_highest);
+    if (next == h) next = r > 0.0 ? std::max(h_lowest, h - tol) : std::min(h_highest, h + tol);
+    if (bracketed && (!(next > lo && next < hi) || hi - lo > 0.5 * width)) next = 0.5 * (lo + hi);
+    if (bracketed) width = hi - lo;
+    have_prev = true;
+    h_prev = h;
+    r_prev = r;
+    h = next;
+  }
+  out.h_min_m = h;
+  return false;
+}
+
+void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>& inputs_at) {
+  if (count_ == 0) throw std::logic_error("FilmTrack::step before start");
+  const double sigma = film.parameters().asperity.sigma_m;
+  const FilmNode a = node(0);
+  for (;;) {
+    // Steps end on the grid t0 + j H_nominal whenever they reach it (the cycle's output rows
+    // are on it: a row then takes a node, not the chord between two).
+    const double to_grid =
+        t0_ + (std::floor((a.t_s - t0_) / step_ + 1e-6) + 1.0) * step_ - a.t_s;
+    const double H = next_step_ >= 0.999 * to_grid ? to_grid : next_step_;
+    const double T = a.t_s + H;
+    RingFilmInputs in = inputs_at(T);
+    // h - base = beta H V(h): BDF2 with the step ratio w = H / H_last (variable-step form);
+    // backward Euler for the first step, after a step more than twice the last, and after a
+    // step that changed h by more than a quarter of (|h| + sigma) (a ring leaving the liner
+    // or returning to it: BDF2's extrapolation would overshoot there).
+    double w = 0.0;
+    bool bdf2 = false;
+    if (count_ >= 2) {
+      const FilmNode& b = node(1);
+      w = H / (a.t_s - b.t_s);
+      bdf2 = w <= 2.0 && std::abs(a.h_min_m - b.h_min_m) <= 0.25 * (std::abs(a.h_min_m) + sigma);
+    }
+    double base = a.h_min_m, beta = 1.0, predicted = a.h_min_m + H * a.result.dh_min_dt_m_s;
+    if (bdf2) {
+      const double hb = node(1).h_min_m, d = 1.0 + 2.0 * w;
+      const double base2 = ((1.0 + w) * (1.0 + w) * a.h_min_m - w * w * hb) / d;
+      // Not past the travel limit (where V falls to 0): backward Euler stops short of it.
+      if (!(base2 > film.parameters().max_separation_m)) {
+        base = base2;
+        beta = (1.0 + w) / d;
+        predicted = a.h_min_m + w * (a.h_min_m - hb);
+      }
+    }
+    FilmNode n;
+    n.t_s = T;
+    const bool converged = solve_step(film, in, base, beta * H, predicted, n);
+    // The local error, measured by the distance from the explicit predictor (~h'' H^2 / 2,
+    // a bound of the step's error): within kStepTolerance of (|h| + sigma), else a shorter
+    // step (error ~ H^2).
+    const double err = 0.5 * std::abs(n.h_min_m - predicted) /
+                       (kStepTolerance * (std::abs(n.h_min_m) + sigma));
+    const bool shortest = H <= kShortestStep * step_;
+    if ((!converged || err > 4.0) && !shortest) {
+      next_step_ = H * (converged ? std::max(0.1, 0.9 / std::sqrt(err)) : 0.25);
+      continue;
+    }
+    if (!converged) {
+      char msg[200];
+      std::snprintf(msg, sizeof msg,
+                    "the oil film's staggered step to t = %.6g s did not converge in %d Newton "
+                    "iterations (h_min %.3g um)",
+                    T, kMaxNewton, n.h_min_m * 1e6);
+      throw std::runtime_error(msg);
+    }
+    nodes_.push_back(n);
+    while (nodes_.front().t_s < T - kept_) nodes_.pop_front();
+    ++count_;
+    next_step_ = H * std::min(2.0, err > 0.0 ? std::max(0.2, 0.9 / std::sqrt(err)) : 2.0);
+    return;
+  }
+}
+
+FilmTrackValues FilmTrack::at(double t_s) const {
+  const int n = static_cast<int>(nodes_.size());
+  if (n == 1) return values_of(node(0));
+  if (t_s >= node(0).t_s) {  // along the last two nodes
+    const FilmNode &b = node(0), &a = node(1);
+    return blend(values_of(a), values_of(b), (t_s - a.t_s) / (b.t_s - a.t_s));
+  }
+  for (int back = 0; back + 1 < n; ++back) {
+    const FilmNode &b = node(back), &a = node(back + 1);
+    if (t_s >= a.t_s) return blend(values_of(a), values_of(b), (t_s - a.t_s) / (b.t_s - a.t_s));
+  }
+  return values_of(node(n - 1));
+}
+
+}  // namespace ringtwist::ringgas::lube
