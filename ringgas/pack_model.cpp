@@ -547,7 +547,7 @@ void PackModel::extend_films(double t_ahead) {
 void PackModel::after_step(double t, const double* y) {
   if (!staggered_ || !tracks_.front().started()) return;
   sample_films(t, y);
-  extend_films(t + film_step_s_);
+  extend_films(t);
 }
 
 void PackModel::on_restart(double t, const double* y) {

@@ -13,6 +13,7 @@ constexpr double kDeepest = 6.0;  // sigma
 // The film's local error per step, relative to (|h| + sigma), and the shortest step (of the
 // nominal one) below which a step is taken regardless (docs/lubrication.md "Staggered film").
 constexpr double kStepTolerance = 2e-3;
+constexpr double kOutputTolerance = 1e-2;
 constexpr double kShortestStep = 1.0 / 4096.0;
 // Newton's tolerance on h_min: 1e-5 of (sigma + |h|), a thousandth of BDF2's truncation error
 // at the default step (docs/lubrication.md "Staggered film").
@@ -79,7 +80,6 @@ bool FilmTrack::solve_step(RingFilm& film, RingFilmInputs& in, double base, doub
   const double h_max = film.parameters().max_separation_m;
   const double h_lowest = -kDeepest * sigma,
                h_highest = std::isfinite(h_max) ? std::max(h_max, base) : INFINITY;
-  // (base > h_max only if the last node is past the limit: not from a step of this track.)
   h = std::clamp(h, h_lowest, h_highest);
   // Secant-Newton on r(h) = h - base - beta H V(h), safeguarded by the bracket [lo, hi] of
   // r's sign change: bisection when a secant step leaves it or does not halve it. V may jump
@@ -174,8 +174,35 @@ void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>
     // The local error, measured by the distance from the explicit predictor (~h'' H^2 / 2,
     // a bound of the step's error): within kStepTolerance of (|h| + sigma), else a shorter
     // step (error ~ H^2).
-    const double err = 0.5 * std::abs(n.h_min_m - predicted) /
-                       (kStepTolerance * (std::abs(n.h_min_m) + sigma));
+    double err = 0.5 * std::abs(n.h_min_m - predicted) /
+                 (kStepTolerance * (std::abs(n.h_min_m) + sigma));
+    // The cycle takes the film's axial force (shear + pressure) and its centre of load
+    // between the nodes as the chords of their values, and the gas pressures and the
+    // sliding speed move both even where h is steady (around firing TDC): their chord errors,
+    // ~1/8 of their distance from the line through the last two nodes, within
+    // kOutputTolerance of (|F| + 1 N/m) and of the face's width x (|W| + 1 N/m) (the load's
+    // moment about the face's bottom). The load centre's chord is what the blow-by at 5000
+    // rpm is sensitive to: without this control it was 0.9 % off, 0.06 % with it.
+    if (count_ >= 2) {
+      const FilmNode& b = node(1);
+      const double ratio = H / (a.t_s - b.t_s);
+      auto chord = [ratio](double fn, double fa, double fb) {
+        return 0.125 * std::abs(fn - (fa + ratio * (fa - fb)));
+      };
+      auto axial = [](const FilmNode& m) {
+        return m.result.hydrodynamic_friction_N_per_m + m.result.pressure_axial_N_per_m;
+      };
+      const double z0 = film.film().bottom_z_m(), width = film.film().top_z_m() - z0;
+      auto load = [](const FilmNode& m) {
+        return m.result.hydrodynamic_load_N_per_m + m.result.asperity_load_N_per_m;
+      };
+      auto moment = [&](const FilmNode& m) { return (m.result.load_centre_z_m - z0) * load(m); };
+      const double Fn = axial(n);
+      err = std::max({err,
+                      chord(Fn, axial(a), axial(b)) / (kOutputTolerance * (std::abs(Fn) + 1.0)),
+                      chord(moment(n), moment(a), moment(b)) /
+                          (kOutputTolerance * width * (std::abs(load(n)) + 1.0))});
+    }
     const bool shortest = H <= kShortestStep * step_;
     if ((!converged || err > 4.0) && !shortest) {
       next_step_ = H * (converged ? std::max(0.1, 0.9 / std::sqrt(err)) : 0.25);
