@@ -137,6 +137,10 @@ void validate(const EngineCase& e) {
                 " mm) differs from the engine's (" + number_text(e.bore_m * 1e3) + " mm)");
     mesh::validate(r.ring);
   }
+  if (e.lubrication.enabled)
+    require(e.lubrication.film_step_deg >= 0.01 && e.lubrication.film_step_deg <= 2.0,
+            "lubrication.film_step_deg",
+            "must be in [0.01, 2] deg, got " + number_text(e.lubrication.film_step_deg));
   require(e.cycle.convergence_tolerance > 0 && e.cycle.convergence_tolerance < 0.1,
           "cycle.convergence_tolerance", "must be in (0, 0.1)");
   require(e.cycle.max_cycles >= 2 && e.cycle.max_cycles <= 1000, "cycle.max_cycles",

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "ringgas/lubrication/film_track.hpp"
 #include "ringgas/ode_integrator.hpp"
 
 namespace ringtwist::ringgas::lube {
@@ -67,7 +68,39 @@ void validate_setup(const FilmCycleSetup& s, const FilmCycleRing& r) {
   if (!(s.output_step_deg > 0.0) || s.output_step_deg > 90.0 || s.max_cycles < 1)
     throw std::invalid_argument("run_film_cycle: output step in (0, 90] deg, >= 1 cycle");
   if (!(r.tension_N >= 0.0)) throw std::invalid_argument("run_film_cycle: tension must be >= 0");
+  if (!(s.staggered_step_deg >= 0.0 && s.staggered_step_deg <= 2.0))
+    throw std::invalid_argument("run_film_cycle: staggered step in [0, 2] deg (0: CVODE)");
 }
+
+// One cycle of the staggered film from y = h_min / sigma at 0 deg: the output samples, the
+// friction work [J] (trapezoidal on them) and y at the cycle's end.
+double staggered_cycle(const FilmCycleSetup& s, const FilmCycleRing& r, FilmCycleSystem& sys,
+                       int steps, double period_s, double& y,
+                       std::vector<FilmCycleSample>& samples) {
+  const double sigma = r.film.asperity.sigma_m, step_s = period_s * s.staggered_step_deg / 720.0;
+  FilmTrack track;
+  track.start(sys.film(), 0.0, sigma * y, step_s, 4.0 * step_s, sys.inputs(0.0, sigma * y));
+  double work = 0.0, last_power = 0.0;
+  for (int k = 0; k <= steps; ++k) {
+    const double t = period_s * k / steps;
+    while (track.last_time_s() < t)
+      track.step(sys.film(), [&sys](double T) { return sys.inputs(T, 0.0); });
+    const RingFilmInputs in = sys.inputs(t, track.at(t).h_min_m);
+    FilmCycleSample smp;
+    smp.crank_deg = 720.0 * k / steps;
+    smp.sliding_velocity_m_s = in.sliding_velocity_m_s;
+    smp.viscosity_Pa_s = in.viscosity_Pa_s;
+    smp.radial_load_N_per_m = in.radial_load_N_per_m;
+    smp.film = sys.film().film_rates(in);
+    const double power = smp.film.friction_power_W_per_m(in.sliding_velocity_m_s) * kPi * s.bore_m;
+    if (k > 0) work += 0.5 * (power + last_power) * period_s / steps;
+    last_power = power;
+    samples.push_back(smp);
+  }
+  y = track.at(period_s).h_min_m / sigma;
+  return work;
+}
+
 
 }  // namespace
 
@@ -86,7 +119,20 @@ FilmCycleResult run_film_cycle(const FilmCycleSetup& s, const FilmCycleRing& r) 
   OdeIntegrator ode(sys, o, 0.0, y);
   FilmCycleResult res;
   const int steps = static_cast<int>(std::round(720.0 / s.output_step_deg));
-  for (int c = 1; c <= s.max_cycles; ++c) {
+  for (int c = 1; c <= s.max_cycles && s.staggered_step_deg > 0.0; ++c) {
+    res.samples.clear();
+    double y_end = y[0];
+    res.friction_work_J = staggered_cycle(s, r, sys, steps, T, y_end, res.samples);
+    res.cycles = c;
+    const bool periodic =
+        std::abs(y_end - y[0]) < s.periodic_tolerance * std::max(std::abs(y_end), 1.0);
+    y = {y_end, 0.0};
+    if (periodic) {
+      res.converged = true;
+      break;
+    }
+  }
+  for (int c = 1; c <= s.max_cycles && s.staggered_step_deg == 0.0; ++c) {
     ode.reset(0.0, y);
     ode.set_stop_time(T);
     res.samples.clear();

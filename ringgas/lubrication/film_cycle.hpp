@@ -13,7 +13,8 @@
 // The oil's viscosity follows the liner temperature at the ring's position
 // (x = s(theta) + depth below the top ring) through Vogel's formula.
 //
-// The state y = h_min / sigma is integrated with CVODE (ode_integrator.hpp; BDF, relative
+// The state y = h_min / sigma is integrated with CVODE (or, staggered_step_deg > 0, as the
+// coupled cycle does by default: film_track.hpp) (ode_integrator.hpp; BDF, relative
 // tolerance 1e-6, absolute 1e-6) from the quasi-static film at 0 deg, cycle after cycle (720 deg
 // each) until y at the cycle's end repeats within `periodic_tolerance` (relative, for |y| > 1);
 // the friction work per cycle is a
@@ -44,6 +45,10 @@ struct FilmCycleSetup {
   int max_cycles = 10;
   double periodic_tolerance = 1e-4;  ///< on y = h_min / sigma between cycle ends
   double relative_tolerance = 1e-6;  ///< CVODE
+  /// > 0: h_min integrated by the cycle's staggered film steps (film_track.hpp) of this nominal
+  /// size [deg] with the exact inputs, the friction work by the trapezoidal rule on the output
+  /// samples; 0: by CVODE (relative_tolerance), the work as its quadrature.
+  double staggered_step_deg = 0.0;
 };
 
 struct FilmCycleRing {

@@ -68,7 +68,7 @@ TEST(EngineCaseFile, LubricationTableIsReadInSi) {
       "\n[lubrication]\nenabled = true\noil_grade = \"SAE 10W\"\nliner_temperature_K = [420, 380]\n"
       "ring_roughness_um = 0.25\nliner_roughness_um = 0.4\nliner_youngs_modulus_GPa = 120\n"
       "boundary_friction = 0.12\ncells = 60\ngrid = \"uniform\"\ncondition = \"half_sommerfeld\"\n"
-      "supply_film_um = 5\n";
+      "supply_film_um = 5\ncoupling = \"monolithic\"\nfilm_step_deg = 0.25\n";
   const ringgas::EngineCase e = io::read_engine_case(write_case(s, "lube"));
   const auto& l = e.lubrication;
   EXPECT_TRUE(l.enabled);
@@ -82,6 +82,9 @@ TEST(EngineCaseFile, LubricationTableIsReadInSi) {
   EXPECT_EQ(ringgas::LubricationCase{}.cells, 32);
   EXPECT_EQ(l.condition, ringgas::lube::CavitationCondition::HalfSommerfeld);
   EXPECT_DOUBLE_EQ(l.supply_film_m, 5e-6);
+  EXPECT_FALSE(l.staggered_film);
+  EXPECT_TRUE(ringgas::LubricationCase{}.staggered_film);  // the default
+  EXPECT_DOUBLE_EQ(l.film_step_deg, 0.25);
   const auto sae10 = ringgas::lube::vogel_constants(ringgas::lube::OilGrade::SAE10W);
   EXPECT_DOUBLE_EQ(l.oil.a_cP, sae10.a_cP);
   // Liner temperature: 420 K at TDC, 380 K one stroke (105.8 mm) below, linear between.
@@ -97,6 +100,9 @@ TEST(EngineCaseFile, BadLubricationValuesNameTheField) {
         std::pair{"cells = 7.5\n", "lubrication.cells"},
         std::pair{"cells = 193\n", "lubrication.cells"},
         std::pair{"grid = \"fine\"\n", "lubrication.grid"},
+        std::pair{"coupling = \"loose\"\n", "lubrication.coupling"},
+        std::pair{"film_step_deg = 0\n", "lubrication.film_step_deg"},
+        std::pair{"film_step_deg = 5\n", "lubrication.film_step_deg"},
         std::pair{"liner_temperature_K = [420]\n", "lubrication.liner_temperature_K"},
         std::pair{"liner_poisson_ratio = 0.7\n", "lubrication.liner_poisson_ratio"},
         std::pair{"oil_grade = \"SAE 30\"\nvogel_a_cP = 0.1\n", "lubrication.vogel_a_cP"},

@@ -44,14 +44,52 @@ const RingState& at(const CycleResult& r, std::size_t ring, double deg) {
 // one time): it had sunk into the flank unseen after a small rebound, and coming out (the gap
 // opening) it was taken for an impact whose rebound sent it back in, the force pulling away
 // at ~1e-7 N (pack_model.cpp, on_roots()).
+// Both film couplings (docs/lubrication.md "Staggered film").
 TEST(LubricatedCycle, RunsAcrossTheSpeedRange) {
-  for (double rpm : {1000.0, 3000.0, 3250.0, 4000.0, 4250.0}) {
+  for (const bool staggered : {true, false})
+    for (double rpm : {1000.0, 3000.0, 3250.0, 4000.0, 4250.0}) {
+      EngineCase e = lubricated();
+      e.speed_rpm = rpm;
+      e.lubrication.staggered_film = staggered;
+      CycleResult r;
+      ASSERT_NO_THROW(r = run_cycles(e)) << rpm << " rpm, staggered " << staggered;
+      EXPECT_TRUE(r.converged) << rpm << " rpm, staggered " << staggered;
+      EXPECT_LT(r.mass_residual_rel, 1e-9) << rpm << " rpm, staggered " << staggered;
+    }
+}
+
+// The staggered film (the default: each ring's h_min on its own 0.5-deg steps, the cycle
+// interpolating its forces; ringgas/lubrication/film_track.hpp) against the monolithic one
+// (h_min a CVODE state, every right-hand side solving every film; at these speeds within
+// 5e-5 of the same run at a relative tolerance of 1e-8), at 2000 rpm and at 5000 rpm, where
+// the top and second rings collapse near firing TDC, leave the liner and return within ~2
+// deg: blow-by within 1e-3 (measured 2.6e-4 and 6.2e-4; ~9e-3 at 5000 rpm before the step
+// control took the chord of the film's centre of load into account), each ring's friction
+// power within 2e-3 (measured <= 7.6e-4) and thinnest film within 1e-2 of (|h| + sigma)
+// (measured <= 1.4e-3).
+TEST(LubricatedCycle, StaggeredFilmAgreesWithTheMonolithicOne) {
+  const double sigma = lube::combined_roughness_m(0.2e-6, 0.3e-6);
+  for (double rpm : {2000.0, 5000.0}) {
     EngineCase e = lubricated();
     e.speed_rpm = rpm;
-    CycleResult r;
-    ASSERT_NO_THROW(r = run_cycles(e)) << rpm << " rpm";
-    EXPECT_TRUE(r.converged) << rpm << " rpm";
-    EXPECT_LT(r.mass_residual_rel, 1e-9) << rpm << " rpm";
+    const CycleResult st = run_cycles(e);
+    e.lubrication.staggered_film = false;
+    const CycleResult mono = run_cycles(e);
+    ASSERT_TRUE(st.converged && mono.converged) << rpm;
+    EXPECT_NEAR(st.blowby_kg_per_cycle / mono.blowby_kg_per_cycle, 1.0, 1e-3) << rpm;
+    std::printf("%.0f rpm: blow-by %+.1e", rpm,
+                st.blowby_kg_per_cycle / mono.blowby_kg_per_cycle - 1.0);
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_NEAR(st.friction_power_W[k] / mono.friction_power_W[k], 1.0, 2e-3) << rpm << k;
+      double h_st = 1.0, h_mono = 1.0;
+      for (const CycleRow& row : st.rows) h_st = std::min(h_st, row.rings[k].film_h_min_m);
+      for (const CycleRow& row : mono.rows) h_mono = std::min(h_mono, row.rings[k].film_h_min_m);
+      EXPECT_NEAR(h_st, h_mono, 1e-2 * (std::abs(h_mono) + sigma)) << rpm << k;
+      std::printf(", ring %zu power %+.1e film %+.1e", k,
+                  st.friction_power_W[k] / mono.friction_power_W[k] - 1.0,
+                  (h_st - h_mono) / (std::abs(h_mono) + sigma));
+    }
+    std::printf("\n");
   }
 }
 
@@ -97,23 +135,31 @@ TEST(LubricatedCycle, ConvergesAndConservesMass) {
 
 // Two cycles from cold (the least run_cycles() runs), and that is the periodic state: two more
 // cycles from its end change the state by less than the tolerance each, and blow-by and
-// friction power per ring by less than 1e-4 (measured 3e-5 and 7e-6). It used to take four:
-// the oil ring's lift-off root from its upper flank fired at ~505 deg of the second cycle, but
-// the force re-evaluated at the root fell a rounding short of the adhesion, so the ring stayed
-// seated with 36 N pulling it off for 200 deg and ended the cycle on the wrong flank.
+// friction power per ring by less than 1e-4 with the monolithic film (measured 3e-5 and 7e-6),
+// 3e-4 with the staggered one (its nodes depend on the step ends the integrator took, so its
+// cycles scatter by ~1e-4 in blow-by: 1.6e-4 measured from the second to the third, 3e-5 in
+// power). It used to take four: the oil ring's lift-off root from its upper flank fired at
+// ~505 deg of the second cycle, but the force re-evaluated at the root fell a rounding short of
+// the adhesion, so the ring stayed seated with 36 N pulling it off for 200 deg and ended the
+// cycle on the wrong flank.
 TEST(LubricatedCycle, ConvergesInTwoCyclesToThePeriodicState) {
-  const CycleResult& r = result();
-  EXPECT_EQ(r.cycles, 2);
-  const EngineCase e = lubricated();
-  CycleStepper more(e, r.chamber.trace);
-  CycleStart start = r.end;
-  for (int c = 0; c < 2; ++c) {
-    const CycleResult next = more.run(start);
-    EXPECT_LE(next.cycle_change.front(), 1.0) << c;
-    EXPECT_NEAR(next.blowby_kg_per_cycle / r.blowby_kg_per_cycle, 1.0, 1e-4) << c;
-    for (std::size_t k = 0; k < 3; ++k)
-      EXPECT_NEAR(next.friction_power_W[k] / r.friction_power_W[k], 1.0, 1e-4) << c << k;
-    start = next.end;
+  for (const bool staggered : {true, false}) {
+    EngineCase e = lubricated();
+    e.lubrication.staggered_film = staggered;
+    const CycleResult r = run_cycles(e);
+    EXPECT_EQ(r.cycles, 2);
+    const double tol = staggered ? 3e-4 : 1e-4;
+    CycleStepper more(e, r.chamber.trace);
+    CycleStart start = r.end;
+    for (int c = 0; c < 2; ++c) {
+      const CycleResult next = more.run(start);
+      EXPECT_LE(next.cycle_change.front(), 1.0) << c << staggered;
+      EXPECT_NEAR(next.blowby_kg_per_cycle / r.blowby_kg_per_cycle, 1.0, tol) << c << staggered;
+      for (std::size_t k = 0; k < 3; ++k)
+        EXPECT_NEAR(next.friction_power_W[k] / r.friction_power_W[k], 1.0, tol)
+            << c << k << staggered;
+      start = next.end;
+    }
   }
 }
 

@@ -147,5 +147,56 @@ TEST(FilmCycle, TaperSecondRingBuildsNoFilmOnTheDownstroke) {
   EXPECT_GT(up_min, 10.0 * sigma);
 }
 
+// The staggered film (film_track.hpp, the coupled cycle's default) against CVODE at a
+// relative tolerance of 1e-9 on the same prescribed cycles (exact inputs, so only the
+// integration differs): both rings' h_min at every degree within 5e-3 of (|h| + sigma) at the
+// default 0.5-deg step (the step control bounds the local error by 2e-3 of it; measured
+// globally: top ring 1.2e-3 just after the cycle's start, second ring 3.1e-3 at 718 deg, where
+// its film collapses toward firing TDC), less than 0.6 of that at 0.25 deg (measured 0.37), and
+// the friction power within 5e-4 (measured 8e-5 and 4e-5).
+TEST(FilmCycle, StaggeredFilmFollowsTheCvodeFilm) {
+  Engine e;
+  const PressureTrace* trace = &e.chamber.trace;
+  const double sigma = combined_roughness_m(0.2e-6, 0.3e-6);
+  struct Case {
+    mesh::RingCase ring;
+    double depth_m, share;  // the lands' share of the chamber's excess
+  };
+  for (const Case& c : {Case{test::top_ring(), 0.0, 1.0}, Case{test::second_ring(), 5e-3, 0.1}}) {
+    const double share = c.share;
+    e.setup.gas = [trace, share](double deg) {
+      const double p = kCrankcase + share * (trace->pressure_Pa(deg) - kCrankcase);
+      return FilmCycleGas{p, p, kCrankcase};
+    };
+    const FilmCycleRing fr = ring(c.ring, c.depth_m);
+    e.setup.relative_tolerance = 1e-9;
+    e.setup.staggered_step_deg = 0.0;
+    const FilmCycleResult ref = run_film_cycle(e.setup, fr);
+    ASSERT_TRUE(ref.converged);
+    double error[2] = {0.0, 0.0};
+    for (int i = 0; i < 2; ++i) {
+      e.setup.staggered_step_deg = i == 0 ? 0.5 : 0.25;
+      const FilmCycleResult st = run_film_cycle(e.setup, fr);
+      ASSERT_TRUE(st.converged);
+      ASSERT_EQ(st.samples.size(), ref.samples.size());
+      double worst_deg = 0.0;
+      for (std::size_t k = 0; k < st.samples.size(); ++k) {
+        const double d = std::abs(st.samples[k].film.h_min_m - ref.samples[k].film.h_min_m) /
+                         (std::abs(ref.samples[k].film.h_min_m) + sigma);
+        if (d > error[i]) {
+          error[i] = d;
+          worst_deg = st.samples[k].crank_deg;
+        }
+      }
+      EXPECT_NEAR(st.friction_power_W / ref.friction_power_W, 1.0, 5e-4) << i;
+      std::printf("staggered %.2f deg: h error %.2e (at %.0f deg), power %+.2e\n",
+                  e.setup.staggered_step_deg, error[i], worst_deg,
+                  st.friction_power_W / ref.friction_power_W - 1.0);
+    }
+    EXPECT_LT(error[0], 5e-3);
+    EXPECT_LT(error[1], 0.6 * error[0]);
+  }
+}
+
 }  // namespace
 }  // namespace ringtwist::ringgas::lube
