@@ -60,17 +60,20 @@ void BM_WarmStartedOperatingPoint(benchmark::State& st) {
 }
 BENCHMARK(BM_WarmStartedOperatingPoint)->Unit(benchmark::kMillisecond);
 
-// The same point with the ring-face oil film on all three rings (lubrication=1; the issue's
-// budget: at most 2x the cycle with Eq. 12-13 friction, lubrication=0, from the same case).
+// The same point with the ring-face oil film on all three rings (lubrication=1: the staggered
+// film, the default; 2: the monolithic one; the budget: at most 2x the cycle with
+// Eq. 12-13 friction, lubrication=0, from the same case).
 void BM_LubricatedOperatingPoint(benchmark::State& st) {
   static const ringgas::EngineCase lubricated = load("engine_5p4_v8_2000rpm_lubricated.toml");
   ringgas::EngineCase e = lubricated;
   e.lubrication.enabled = st.range(0) != 0;
+  e.lubrication.staggered_film = st.range(0) != 2;
   time_converged_cycle(st, e);
 }
 BENCHMARK(BM_LubricatedOperatingPoint)
     ->Arg(0)
     ->Arg(1)
+    ->Arg(2)
     ->ArgName("lubrication")
     ->Unit(benchmark::kMillisecond);
 
