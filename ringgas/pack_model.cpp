@@ -553,9 +553,13 @@ void PackModel::after_step(double t, const double* y) {
 void PackModel::on_restart(double t, const double* y) {
   if (!staggered_) return;
   const lube::FilmTrack& first = tracks_.front();
-  if (first.started() && t >= first.first_time_s() && t <= first.last_time_s()) {
-    sample_films(t, y);  // an event: the films go on, predicted from the state after it
-    extend_films(t + film_step_s_);
+  if (first.started()) {
+    // An event inside the last step: the films go on, predicted from the state after it.
+    // (A run's start calls restart_films() first; the nodes kept reach two of the longest
+    // steps back.)
+    if (!(t >= first.first_time_s() && t <= first.last_time_s()))
+      throw std::logic_error("PackModel: a restart outside the staggered films' nodes");
+    sample_films(t, y);
     return;
   }
   // A start: the films from the state's h_min. A second sample a quarter film step ahead
@@ -578,7 +582,6 @@ void PackModel::on_restart(double t, const double* y) {
       film_failed(k, t, h, ex);
     }
   }
-  extend_films(t + film_step_s_);
 }
 
 void PackModel::restart_films() {

@@ -111,9 +111,10 @@ class PackModel : public OdeSystem {
   bool rhs(double t, const double* y, double* dydt) override;
   void roots(double t, const double* y, double* g) override;
   bool on_roots(double t, std::vector<double>& y, const std::vector<int>& fired) override;
-  /// The staggered films (lubrication.staggered_film): a step end samples the films' inputs
-  /// and makes their nodes up to one film step ahead of it; a restart at a time the films'
-  /// nodes cover (an event) keeps them, any other starts them from the state's h_min.
+  /// The staggered films (lubrication.staggered_film, film_track.hpp): a step end samples the
+  /// films' inputs (their nodes are made as evaluate() first asks past the last one); a
+  /// restart after an event keeps the films and samples the state after it; the first restart
+  /// after restart_films() (a run's start) starts them from the state's h_min.
   void after_step(double t, const double* y) override;
   void on_restart(double t, const double* y) override;
   /// The staggered films' h_min / sigma at t into y's film components (their CVODE
