@@ -137,8 +137,8 @@ TEST(LubricatedCycle, ConvergesAndConservesMass) {
 // cycles from its end change the state by less than the tolerance each, and blow-by and
 // friction power per ring by less than 1e-4 with the monolithic film (measured 3e-5 and 7e-6),
 // 3e-4 with the staggered one (its nodes depend on the step ends the integrator took, so its
-// cycles scatter by ~1e-4 in blow-by: 1.6e-4 measured from the second to the third, 3e-5 in
-// power). It used to take four: the oil ring's lift-off root from its upper flank fired at
+// cycles scatter by ~1e-4 in blow-by: 1.3-1.6e-4 measured from the second to the third, <=
+// 5e-5 in power). It used to take four: the oil ring's lift-off root from its upper flank fired at
 // ~505 deg of the second cycle, but the force re-evaluated at the root fell a rounding short of
 // the adhesion, so the ring stayed seated with 36 N pulling it off for 200 deg and ended the
 // cycle on the wrong flank.
