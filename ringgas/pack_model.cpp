@@ -22,6 +22,9 @@ constexpr double kPi = std::numbers::pi;
 // with 2 sigma (the grid used before; tests/ringgas/lubricated_cycle_grid_test.cpp).
 constexpr double kGridReferenceRoughness = 0.1;
 constexpr double kGridUniformShare = 0.5;
+// Samples of the staggered films' inputs kept (at step ends; the prediction looks for one a
+// quarter film step before the newest).
+constexpr std::size_t kFilmSamples = 16;
 
 int vertex_index(const std::vector<mesh::Point2>& poly, const mesh::Point2& p) {
   for (std::size_t i = 0; i < poly.size(); ++i)
@@ -90,6 +93,7 @@ PackModel::PackModel(const EngineCase& e, const PressureTrace& chamber)
 }
 
 std::vector<double> PackModel::initial_state() {
+  restart_films();  // its evaluate() solves the films from this state
   std::vector<double> y(static_cast<std::size_t>(layout_.size), 0.0);
   for (int node = 0; node < net_.node_count(); ++node)
     if (!net_.is_boundary(node)) net_.set_volume_pressure(y.data(), node, e_.crankcase_pressure_Pa);
@@ -474,7 +478,7 @@ std::vector<int> PackModel::quadrature_components() const {
 }
 
 void PackModel::film_failed(std::size_t k, double t, double h_min_m,
-                            const std::runtime_error& ex) const {
+                            const std::exception& ex) const {
   char where[96];
   std::snprintf(where, sizeof where, "\" at %.2f deg, h_min %.3g um)",
                 std::fmod(omega_ * t * 180.0 / kPi, 720.0), h_min_m * 1e6);
@@ -483,29 +487,34 @@ void PackModel::film_failed(std::size_t k, double t, double h_min_m,
 }
 
 bool PackModel::film_tracked(std::size_t k, double t) const {
-  return staggered_ && tracks_[k].started() && t >= tracks_[k].first_time_s();
+  if (!staggered_ || !tracks_[k].started()) return false;
+  if (t < tracks_[k].first_time_s())  // the nodes kept reach two of the longest steps back
+    throw std::logic_error("PackModel: a time before the staggered films' nodes");
+  return true;
 }
 
 void PackModel::sample_films(double t, const double* y) {
-  boundary_p_[chamber_] = chamber_trace_.pressure_Pa(omega_ * t * 180.0 / kPi);
-  boundary_p_[crankcase_] = e_.crankcase_pressure_Pa;
-  net_.node_states(y, boundary_p_, p_, T_);
+  // Its own pressures: node_pressures() stays the last evaluate()'s.
+  std::vector<double> bp = boundary_p_, p, T;
+  bp[chamber_] = chamber_trace_.pressure_Pa(omega_ * t * 180.0 / kPi);
+  bp[crankcase_] = e_.crankcase_pressure_Pa;
+  net_.node_states(y, bp, p, T);
   for (std::size_t k = 0; k < rings_.size(); ++k) {
     const PackRing& pr = rings_[k];
-    const FaceLoads L = pr.face_loads({p_[pr.above], p_[pr.below], p_[pr.behind]});
-    const FilmSample s{t, p_[pr.above], p_[pr.below],
+    const FaceLoads L = pr.face_loads({p[pr.above], p[pr.below], p[pr.behind]});
+    const FilmSample s{t, p[pr.above], p[pr.below],
                        pr.tension_line_load_N_m - L.inward_line_load_N_per_m,
                        layout_.has_motion(k) ? y[layout_.velocity(k)] : 0.0};
     std::vector<FilmSample>& v = samples_[k];
     while (!v.empty() && v.back().t >= t) v.pop_back();  // a step end past a restart
     v.push_back(s);
-    if (v.size() > 8) v.erase(v.begin());
+    if (v.size() > kFilmSamples) v.erase(v.begin());
   }
 }
 
 lube::RingFilmInputs PackModel::predicted_film_inputs(std::size_t k, double t) const {
   // Linear in t through the newest sample and the newest one at least a quarter film step
-  // before it (or the oldest); the groove velocity held (it jumps at impacts).
+  // before it (or the oldest kept); the groove velocity held (it jumps at impacts).
   const std::vector<FilmSample>& v = samples_[k];
   const FilmSample& b = v.back();
   const FilmSample* a = &v.front();
@@ -534,20 +543,16 @@ void PackModel::extend_film(std::size_t k, double t_ahead) {
   while (tr.last_time_s() < t_ahead) {
     try {
       tr.step(*rings_[k].film, [this, k](double T) { return predicted_film_inputs(k, T); });
-    } catch (const std::runtime_error& ex) {
+    } catch (const std::exception& ex) {
       film_failed(k, tr.last_time_s(), tr.at(tr.last_time_s()).h_min_m, ex);
     }
   }
 }
 
-void PackModel::extend_films(double t_ahead) {
-  for (std::size_t k = 0; k < rings_.size(); ++k) extend_film(k, t_ahead);
-}
-
 void PackModel::after_step(double t, const double* y) {
-  if (!staggered_ || !tracks_.front().started()) return;
+  // (CVODE also evaluates the root functions at a restart's own time: that state is sampled.)
+  if (!staggered_ || !tracks_.front().started() || t == restart_t_) return;
   sample_films(t, y);
-  extend_films(t);
 }
 
 void PackModel::on_restart(double t, const double* y) {
@@ -560,11 +565,12 @@ void PackModel::on_restart(double t, const double* y) {
     if (!(t >= first.first_time_s() && t <= first.last_time_s()))
       throw std::logic_error("PackModel: a restart outside the staggered films' nodes");
     sample_films(t, y);
+    restart_t_ = t;
     return;
   }
   // A start: the films from the state's h_min. A second sample a quarter film step ahead
   // along the state's rates (explicit Euler; the films solved directly) gives the first
-  // nodes' inputs their slopes (the next step end replaces it).
+  // nodes' inputs their slopes (the step ends before it replace it).
   const std::size_t n = static_cast<std::size_t>(layout_.size);
   std::vector<double> rate(n), ahead(y, y + n);
   evaluate(t, y, rate.data(), nullptr, nullptr);
@@ -578,17 +584,15 @@ void PackModel::on_restart(double t, const double* y) {
     try {
       tracks_[k].start(*rings_[k].film, t, h, film_step_s_, film_kept_s_,
                        predicted_film_inputs(k, t));
-    } catch (const std::runtime_error& ex) {
+    } catch (const std::exception& ex) {
       film_failed(k, t, h, ex);
     }
   }
+  restart_t_ = t;
 }
 
 void PackModel::restart_films() {
-  for (lube::FilmTrack& tr : tracks_) {
-    film_solves_before_ += tr.solves();
-    tr = lube::FilmTrack{};
-  }
+  for (lube::FilmTrack& tr : tracks_) tr = lube::FilmTrack{};
 }
 
 void PackModel::store_film_states(double t, std::vector<double>& y) const {
@@ -596,12 +600,6 @@ void PackModel::store_film_states(double t, std::vector<double>& y) const {
   for (std::size_t k = 0; k < rings_.size(); ++k)
     if (tracks_[k].started())
       y[layout_.ring_film[k]] = tracks_[k].at(t).h_min_m / rings_[k].roughness_m;
-}
-
-long PackModel::staggered_film_solves() const {
-  long n = film_solves_before_;
-  for (const lube::FilmTrack& tr : tracks_) n += tr.solves();
-  return n;
 }
 
 void PackModel::set_seats(const std::vector<Seat>& seats) {

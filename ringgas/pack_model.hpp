@@ -7,7 +7,8 @@
 // if adiabatic; then per path the cumulative masses forward and backward, running integrals that
 // no right-hand side depends on), then per no-twist ring its position x above the lower flank
 // [m] and velocity v [m/s] relative to the groove, then (lubrication on) per ring its face's
-// oil film y = h_min / sigma (docs/lubrication.md).
+// oil film y = h_min / sigma (docs/lubrication.md; with the staggered film, the default, held
+// constant during a run and stored at its end: the films' own steps carry them, film_track.hpp).
 //
 // No-twist rings carry a discrete seat (floating, on the lower flank, on the upper flank); root
 // functions locate impacts (restitution v+ = -e v-, Eq. 16; below kStickVelocity_m_s the ring
@@ -124,8 +125,6 @@ class PackModel : public OdeSystem {
   /// The next restart starts the staggered films from the state (a new run, e.g. a cycle's
   /// start, whatever its time).
   void restart_films();
-  /// Film solves of the staggered films' steps since construction.
-  [[nodiscard]] long staggered_film_solves() const;
 
   /// Derivatives (if dydt), path flows [kg/s] (if mdot) and the rings' loads (if rs) at time t
   /// [s] after TDC of intake.
@@ -177,16 +176,15 @@ class PackModel : public OdeSystem {
   };
   bool staggered_ = false;
   double film_step_s_ = 0.0, film_kept_s_ = 0.0;
-  long film_solves_before_ = 0;  // of the tracks restart_films() dropped
+  double restart_t_ = -1.0;  // the last restart's time
   std::vector<lube::FilmTrack> tracks_;
   std::vector<std::vector<FilmSample>> samples_;
   void sample_films(double t, const double* y);
   lube::RingFilmInputs predicted_film_inputs(std::size_t k, double t) const;
   void extend_film(std::size_t k, double t_ahead);
-  void extend_films(double t_ahead);
   [[nodiscard]] bool film_tracked(std::size_t k, double t) const;
   [[noreturn]] void film_failed(std::size_t k, double t, double h_min_m,
-                                const std::runtime_error& ex) const;
+                                const std::exception& ex) const;
 
   const EngineCase& e_;
   const PressureTrace& chamber_trace_;

@@ -15,8 +15,7 @@ constexpr double kDeepest = 6.0;  // sigma
 constexpr double kStepTolerance = 2e-3;
 constexpr double kOutputTolerance = 1e-2;
 constexpr double kShortestStep = 1.0 / 4096.0;
-// Newton's tolerance on h_min: 1e-5 of (sigma + |h|), a thousandth of BDF2's truncation error
-// at the default step (docs/lubrication.md "Staggered film").
+// Newton's tolerance on h_min: 1e-5 of (sigma + |h|), 1/200 of the step's error tolerance.
 constexpr double kNewtonTolerance = 1e-5;
 
 FilmTrackValues values_of(const FilmNode& n) {
@@ -68,7 +67,6 @@ void FilmTrack::start(RingFilm& film, double t_s, double h_min_m, double step_s,
   const double V1 = film.film_rates(in).dh_min_dt_m_s;
   dV_dh_ = (V1 - n.result.dh_min_dt_m_s) / dh;
   if (!std::isfinite(dV_dh_)) dV_dh_ = 0.0;
-  solves_ += 2;
 }
 
 bool FilmTrack::solve_step(RingFilm& film, RingFilmInputs& in, double base, double beta_H,
@@ -86,28 +84,34 @@ bool FilmTrack::solve_step(RingFilm& film, RingFilmInputs& in, double base, doub
   // (the film's active set switches between nearby gaps, deep in asperity contact): then r has
   // no root, and the bracket closing on the jump within the tolerance ends the iteration at
   // its better end.
-  double slope = std::max(1.0 - beta_H * dV_dh_, 1.0);
+  // The first Newton step uses the last step's slope; acceptance is judged with slope 1
+  // until a secant of this step is known (r' >= 1 where dV/dh <= 0, so |r| <= tol bounds the
+  // distance to the root by tol), and only a secant of this step is kept for the next one
+  // (not one that closed on a jump of V: ~ the jump over the tolerance).
+  double slope = std::max(1.0 - beta_H * dV_dh_, 1.0), judge = 1.0;
   double h_prev = 0.0, r_prev = 0.0, lo = -INFINITY, hi = INFINITY, width = INFINITY;
-  bool have_prev = false;
+  bool have_prev = false, fresh = false;
   RingFilmResult res_lo, res_hi;
   double r_lo = 0.0, r_hi = 0.0;
-  auto accept = [&](double h_acc, const RingFilmResult& res) {
+  auto accept = [&](double h_acc, const RingFilmResult& res, bool keep_slope) {
     out.h_min_m = h_acc;
     out.result = res;
-    dV_dh_ = (1.0 - slope) / beta_H;
+    if (keep_slope && fresh) dV_dh_ = (1.0 - slope) / beta_H;
     return true;
   };
   for (int it = 0; it < kMaxNewton; ++it) {
     in.h_min_m = h;
     const RingFilmResult res = film.film_rates(in);
-    ++solves_;
     const double r = h - base - beta_H * res.dh_min_dt_m_s;
     if (have_prev && h != h_prev) {
       const double s = (r - r_prev) / (h - h_prev);
-      if (std::isfinite(s) && s > 0.0) slope = s;
+      if (std::isfinite(s) && s > 0.0) {
+        slope = judge = s;
+        fresh = true;
+      }
     }
     const double tol = kNewtonTolerance * (sigma + std::abs(h));
-    if (std::abs(r) / slope <= tol) return accept(h, res);
+    if (std::abs(r) / judge <= tol) return accept(h, res, true);
     if (r < 0.0 && h > lo) {
       lo = h;
       r_lo = r;
@@ -120,7 +124,7 @@ bool FilmTrack::solve_step(RingFilm& film, RingFilmInputs& in, double base, doub
     }
     const bool bracketed = std::isfinite(lo) && std::isfinite(hi);
     if (bracketed && hi - lo <= tol)
-      return -r_lo <= r_hi ? accept(lo, res_lo) : accept(hi, res_hi);
+      return -r_lo <= r_hi ? accept(lo, res_lo, false) : accept(hi, res_hi, false);
     double next = std::clamp(h - r / slope, h_lowest, h_highest);
     if (next == h) next = r > 0.0 ? std::max(h_lowest, h - tol) : std::min(h_highest, h + tol);
     if (bracketed && (!(next > lo && next < hi) || hi - lo > 0.5 * width)) next = 0.5 * (lo + hi);
@@ -140,9 +144,10 @@ void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>
   const FilmNode a = node(0);
   for (;;) {
     // Steps end on the grid t0 + j H_nominal whenever they reach it (the cycle's output rows
-    // are on it: a row then takes a node, not the chord between two).
-    const double to_grid =
-        t0_ + (std::floor((a.t_s - t0_) / step_ + 1e-6) + 1.0) * step_ - a.t_s;
+    // are on it: a row then takes a node, not the chord between two); a remainder shorter than
+    // the shortest step joins the next grid interval.
+    double to_grid = t0_ + (std::floor((a.t_s - t0_) / step_ + 1e-6) + 1.0) * step_ - a.t_s;
+    if (to_grid < kShortestStep * step_) to_grid += step_;
     const double H = next_step_ >= 0.999 * to_grid ? to_grid : next_step_;
     const double T = a.t_s + H;
     RingFilmInputs in = inputs_at(T);
@@ -155,7 +160,7 @@ void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>
     if (count_ >= 2) {
       const FilmNode& b = node(1);
       w = H / (a.t_s - b.t_s);
-      bdf2 = w <= 2.0 && std::abs(a.h_min_m - b.h_min_m) <= 0.25 * (std::abs(a.h_min_m) + sigma);
+      bdf2 = w <= 2.05 && std::abs(a.h_min_m - b.h_min_m) <= 0.25 * (std::abs(a.h_min_m) + sigma);
     }
     double base = a.h_min_m, beta = 1.0, predicted = a.h_min_m + H * a.result.dh_min_dt_m_s;
     if (bdf2) {
@@ -171,17 +176,18 @@ void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>
     FilmNode n;
     n.t_s = T;
     const bool converged = solve_step(film, in, base, beta * H, predicted, n);
-    // The local error, measured by the distance from the explicit predictor (~h'' H^2 / 2,
-    // a bound of the step's error): within kStepTolerance of (|h| + sigma), else a shorter
-    // step (error ~ H^2).
+    // The local error, estimated by half the distance from the explicit predictor (~h'' H^2
+    // / 2: a conservative stand-in for BDF2's own, O(h''' H^3), while |h'''| H < |h''|), in
+    // units of kStepTolerance x (|h| + sigma); the next step is sized for 1 (error ~ H^2),
+    // a step above 4 is taken again shorter.
     double err = 0.5 * std::abs(n.h_min_m - predicted) /
                  (kStepTolerance * (std::abs(n.h_min_m) + sigma));
     // The cycle takes the film's axial force (shear + pressure) and its centre of load
     // between the nodes as the chords of their values, and the gas pressures and the
     // sliding speed move both even where h is steady (around firing TDC): their chord errors,
     // ~1/8 of their distance from the line through the last two nodes, within
-    // kOutputTolerance of (|F| + 1 N/m) and of the face's width x (|W| + 1 N/m) (the load's
-    // moment about the face's bottom). The load centre's chord is what the blow-by at 5000
+    // units of kOutputTolerance x (|F| + 1 N/m) and x the face's width (|W| + 1 N/m) (the
+    // load's moment about the face's bottom). The load centre's chord is what the blow-by at 5000
     // rpm is sensitive to: without this control it was 0.9 % off, 0.06 % with it.
     if (count_ >= 2) {
       const FilmNode& b = node(1);
@@ -205,7 +211,8 @@ void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>
     }
     const bool shortest = H <= kShortestStep * step_;
     if ((!converged || err > 4.0) && !shortest) {
-      next_step_ = H * (converged ? std::max(0.1, 0.9 / std::sqrt(err)) : 0.25);
+      next_step_ = std::max(H * (converged ? std::max(0.1, 0.9 / std::sqrt(err)) : 0.25),
+                            kShortestStep * step_);
       continue;
     }
     if (!converged) {
@@ -219,7 +226,13 @@ void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>
     nodes_.push_back(n);
     while (nodes_.front().t_s < T - kept_) nodes_.pop_front();
     ++count_;
-    next_step_ = H * std::min(2.0, err > 0.0 ? std::max(0.2, 0.9 / std::sqrt(err)) : 2.0);
+    // The next step from this one's size and error, also after a step cut short by the grid
+    // (so at most twice the remainder: keeping the controller's earlier, longer proposal there
+    // let the top ring's film on a prescribed cycle err by 1e-2 of (|h| + sigma) instead of
+    // 1.2e-3, FilmCycle.StaggeredFilmFollowsTheCvodeFilm).
+    const double factor = err > 0.0 ? std::clamp(0.9 / std::sqrt(err), 0.2, 2.0) : 2.0;
+    next_step_ = H * factor;
+    next_step_ = std::max(next_step_, kShortestStep * step_);
     return;
   }
 }
@@ -227,14 +240,13 @@ void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>
 FilmTrackValues FilmTrack::at(double t_s) const {
   const int n = static_cast<int>(nodes_.size());
   if (n == 1) return values_of(node(0));
-  if (t_s >= node(0).t_s) {  // along the last two nodes
-    const FilmNode &b = node(0), &a = node(1);
-    return blend(values_of(a), values_of(b), (t_s - a.t_s) / (b.t_s - a.t_s));
-  }
-  for (int back = 0; back + 1 < n; ++back) {
-    const FilmNode &b = node(back), &a = node(back + 1);
-    if (t_s >= a.t_s) return blend(values_of(a), values_of(b), (t_s - a.t_s) / (b.t_s - a.t_s));
-  }
+  auto between = [t_s](const FilmNode& a, const FilmNode& b) {
+    return b.t_s > a.t_s ? blend(values_of(a), values_of(b), (t_s - a.t_s) / (b.t_s - a.t_s))
+                         : values_of(b);
+  };
+  if (t_s >= node(0).t_s) return between(node(1), node(0));  // along the last two nodes
+  for (int back = 0; back + 1 < n; ++back)
+    if (t_s >= node(back + 1).t_s) return between(node(back + 1), node(back));
   return values_of(node(n - 1));
 }
 

@@ -7,22 +7,25 @@
 // the sliding velocity, the viscosity) set by the gas and the ring. Integrated with the cycle's
 // CVODE state (the monolithic coupling) every right-hand side solves every ring's film, ~2 per
 // integrator step, and the steps are set by the gas and the rings' flank events (~0.1 deg at
-// 2000 rpm), far shorter than the film needs. Here the film has its own steps on a crank-angle
-// grid T_j = T_0 + j H (H = lubrication.film_step_deg): the second-order backward
-// differentiation formula (BDF2; backward Euler for the first step after a start), implicit
-// in h_min (the film is stiff: it relaxes to its balance within ~0.1 ms at mid-stroke, within
-// tau = 2 us where it cannot resist separation, ring_film.hpp):
-//   h_{j+1} - 4/3 h_j + 1/3 h_{j-1} = 2/3 H V(h_{j+1}, inputs(T_{j+1})),
-// solved by Newton's method with secant slopes on the scalar h_{j+1} (each iteration one film
-// solve; the residual is monotone in h where dV/dh <= 0). The cycle's right-hand sides take
+// 2000 rpm), far shorter than the film needs. Here the film has its own steps, at most the
+// nominal H = lubrication.film_step_deg and ending on the grid T_0 + j H when they reach it:
+// the variable-step second-order backward differentiation formula (BDF2, step ratio w),
+//   h_{n+1} - ((1+w)^2 h_n - w^2 h_{n-1}) / (1+2w) = (1+w)/(1+2w) H V(h_{n+1}, inputs(T_{n+1})),
+// implicit in h_min (the film is stiff: it relaxes to its balance within ~0.1 ms at mid-stroke,
+// within tau = 2 us where it cannot resist separation, ring_film.hpp); backward Euler for the
+// first step, after a large change of h and where BDF2 would pass the travel limit. Solved by
+// Newton's method with secant slopes on the scalar h_{n+1} (each iteration one film solve; the
+// residual is monotone in h where dV/dh <= 0), safeguarded by a bracket and the film's range.
+// Shorter steps where an error estimate asks: h's own, and the chords of the film's axial
+// force and load moment, which the cycle interpolates. The cycle's right-hand sides take
 // the film's friction, pressure force and centre of load from the nodes, linear in t between
-// them (continuous: a node is made before the integrator steps past the last one, so the
-// forcing the integrator sees does not change under it), and its boundary friction from the
-// interpolated asperity load with the live sliding velocity (its sign changes within 0.05 deg
-// at the dead centres). The inputs at a node ahead of the integrator are predicted from the
-// last two samples of the cycle's state at step ends: linear in t for the pressures and the
-// load, the ring's groove velocity held; the piston's velocity and the liner temperature are
-// exact functions of t.
+// them (continuous: the owner makes a node before the integrator looks past the last one, and
+// never changes it, so the forcing the integrator sees does not move under it), and its
+// boundary friction from the interpolated asperity load with the live sliding velocity (its
+// sign changes within 0.05 deg at the dead centres). The owner (pack_model.cpp) predicts the
+// inputs at a node ahead of the integrator from samples of the cycle's state at step ends:
+// linear in t for the pressures and the load, the ring's groove velocity held; the piston's
+// velocity and the liner temperature are exact functions of t.
 #include <cstddef>
 #include <deque>
 #include <functional>
@@ -68,8 +71,6 @@ class FilmTrack {
   /// Linear between the nodes around t (beyond the last node: along the last two; before the
   /// oldest kept: the oldest).
   [[nodiscard]] FilmTrackValues at(double t_s) const;
-  /// Film solves so far (each Newton iteration one).
-  [[nodiscard]] long solves() const { return solves_; }
 
  private:
   [[nodiscard]] const FilmNode& node(int back) const {  // 0: the newest
@@ -84,7 +85,6 @@ class FilmTrack {
   double t0_ = 0.0, step_ = 0.0, kept_ = 0.0;
   double next_step_ = 0.0;  // the step the error estimate asks for next
   double dV_dh_ = 0.0;  // the last converged secant slope of V(h) [1/s]
-  long solves_ = 0;
 };
 
 }  // namespace ringtwist::ringgas::lube

@@ -49,7 +49,8 @@
 // (f_b W_a tanh(U / U_s), U_s = 1 cm/s as the empirical friction's smoothing,
 // ring_dynamics.hpp). The axial force on the ring is friction_N_per_m + pressure_axial_N_per_m.
 //
-// How the cycle solver uses it (per ring, per right-hand side):
+// How the cycle solver uses it (per ring, per right-hand side with the monolithic coupling; the
+// default staggered one calls film_rates() from its own steps, film_track.hpp):
 //   inputs: twist (twist-mode rings: the twist at the crank angle; the FE's mean twist or 0),
 //     U = -omega ds/dtheta + v_ring (piston_kinematics.hpp; v_ring the ring's axial velocity in
 //     its groove, up +), p_above / p_below = the lands' pressures, W = q_t - q_in from
