@@ -63,9 +63,9 @@ TEST(LubricatedCycle, RunsAcrossTheSpeedRange) {
 // (h_min a CVODE state, every right-hand side solving every film; at these speeds within
 // 5e-5 of the same run at a relative tolerance of 1e-8), at 2000 rpm and at 5000 rpm, where
 // the top and second rings collapse near firing TDC, leave the liner and return within ~2
-// deg: blow-by within 1e-3 (measured 3.2e-4 and 4.0e-4; ~9e-3 at 5000 rpm before the step
+// deg: blow-by within 1e-3 (measured 1.7e-4 and 1.2e-4; ~9e-3 at 5000 rpm before the step
 // control took the chord of the film's centre of load into account), each ring's friction
-// power within 2e-3 (measured <= 6e-4) and thinnest film within 1e-2 of (|h| + sigma)
+// power within 2e-3 (measured <= 5.8e-4) and thinnest film within 1e-2 of (|h| + sigma)
 // (measured <= 1.5e-3).
 TEST(LubricatedCycle, StaggeredFilmAgreesWithTheMonolithicOne) {
   const double sigma = lube::combined_roughness_m(0.2e-6, 0.3e-6);

@@ -150,7 +150,7 @@ TEST(FilmCycle, TaperSecondRingBuildsNoFilmOnTheDownstroke) {
 // The staggered film (film_track.hpp, the coupled cycle's default) against CVODE at a
 // relative tolerance of 1e-9 on the same prescribed cycles (exact inputs, so only the
 // integration differs): both rings' h_min at every degree within 5e-3 of (|h| + sigma) at the
-// default 0.5-deg step (the step control bounds the local error by 2e-3 of it; measured
+// default 0.5-deg step (the step control aims the local error at 2e-3 of it; measured
 // globally: top ring 1.2e-3 just after the cycle's start, second ring 3.1e-3 at 718 deg, where
 // its film collapses toward firing TDC), less than 0.6 of that at 0.25 deg (measured 0.37), and
 // the friction power within 5e-4 (measured 8e-5 and 4e-5).
