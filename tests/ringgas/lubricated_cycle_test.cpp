@@ -93,6 +93,33 @@ TEST(LubricatedCycle, StaggeredFilmAgreesWithTheMonolithicOne) {
   }
 }
 
+// A run over part of the cycle (as the deactivation study's, from 360 to 720 deg) starts its
+// staggered films at its own first angle: from the same state, the friction power of that half
+// agrees with the monolithic film's within 2e-3 (measured <= 2.5e-4) and the films' end state
+// h_min / sigma within 1e-2 of (|y| + 1) (measured <= 2.2e-3).
+TEST(LubricatedCycle, StaggeredFilmStartsAtAPartCyclesFirstAngle) {
+  EngineCase e = lubricated();
+  const CycleResult full = run_cycles(e);
+  // The state at 360 deg of the periodic cycle: run the first half from its start.
+  CycleStepper first(e, full.chamber.trace);
+  const CycleStart mid = first.run(full.periodic_start, false, 0.0, 360.0).end;
+  CycleResult half[2];
+  for (int i = 0; i < 2; ++i) {
+    e.lubrication.staggered_film = i == 0;
+    CycleStepper stepper(e, full.chamber.trace);
+    half[i] = stepper.run(mid, true, 360.0, 720.0);
+  }
+  const PackStateLayout layout = first.model().layout();
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NEAR(half[0].friction_power_W[k] / half[1].friction_power_W[k], 1.0, 2e-3) << k;
+    const double y0 = half[0].end.state[layout.ring_film[k]],
+                 y1 = half[1].end.state[layout.ring_film[k]];
+    EXPECT_NEAR(y0, y1, 1e-2 * (std::abs(y1) + 1.0)) << k;  // y = h_min / sigma
+    std::printf("ring %zu: power %+.1e, end film %+.1e sigma\n", k,
+                half[0].friction_power_W[k] / half[1].friction_power_W[k] - 1.0, y0 - y1);
+  }
+}
+
 // At 5000 rpm the top and second rings lose their radial load near firing TDC (the gas below
 // and on the face beats the gas behind them: collapse) and leave the liner. Their films stop
 // at the rings' back clearance in the groove (ring_film.hpp, "Travel limit"); without it they
