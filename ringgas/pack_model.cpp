@@ -82,9 +82,9 @@ PackModel::PackModel(const EngineCase& e, const PressureTrace& chamber)
   film_step_s_ = e.lubrication.film_step_deg * kPi / 180.0 / omega_;
   // The nodes the integrator may look back to: two of its longest steps (a root search, an
   // output row inside the last step).
-  film_kept_s_ = 2.0 * (e.cycle.max_step_deg > 0.0 ? e.cycle.max_step_deg : 5.0) * kPi / 180.0 /
-                     omega_ +
-                 2.0 * film_step_s_;
+  film_kept_s_ =
+      2.0 * (e.cycle.max_step_deg > 0.0 ? e.cycle.max_step_deg : 5.0) * kPi / 180.0 / omega_ +
+      2.0 * film_step_s_;
   tracks_.assign(rings_.size(), lube::FilmTrack{});
   samples_.assign(rings_.size(), {});
   seat_.assign(rings_.size(), Seat::Floating);
@@ -187,10 +187,9 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
       if (t > tracks_[k].last_time_s()) extend_film(k, t);
       const lube::FilmTrackValues fv = tracks_[k].at(t);
       const lube::RingFilmParameters& fp = pr.film->parameters();
-      const double shear =
-          fv.hydrodynamic_friction_N_per_m -
-          fp.asperity.boundary_friction * fv.asperity_load_N_per_m *
-              std::tanh(st.sliding_velocity_m_s / fp.friction_velocity_m_s);
+      const double shear = fv.hydrodynamic_friction_N_per_m -
+                           fp.asperity.boundary_friction * fv.asperity_load_N_per_m *
+                               std::tanh(st.sliding_velocity_m_s / fp.friction_velocity_m_s);
       const double W = pr.tension_line_load_N_m - L.inward_line_load_N_per_m;
       friction = (shear + fv.pressure_axial_N_per_m) * pr.contact_line_m;
       M += shear * pr.contact_line_m * pr.contact_lever_m +

@@ -101,7 +101,6 @@ double staggered_cycle(const FilmCycleSetup& s, const FilmCycleRing& r, FilmCycl
   return work;
 }
 
-
 }  // namespace
 
 FilmCycleResult run_film_cycle(const FilmCycleSetup& s, const FilmCycleRing& r) {

@@ -43,8 +43,12 @@ FilmTrackValues blend(const FilmTrackValues& a, const FilmTrackValues& b, double
 }
 }  // namespace
 
-double FilmTrack::first_time_s() const { return nodes_.front().t_s; }
-double FilmTrack::last_time_s() const { return node(0).t_s; }
+double FilmTrack::first_time_s() const {
+  return nodes_.front().t_s;
+}
+double FilmTrack::last_time_s() const {
+  return node(0).t_s;
+}
 
 void FilmTrack::start(RingFilm& film, double t_s, double h_min_m, double step_s, double kept_s,
                       RingFilmInputs in) {
@@ -69,8 +73,8 @@ void FilmTrack::start(RingFilm& film, double t_s, double h_min_m, double step_s,
   if (!std::isfinite(dV_dh_)) dV_dh_ = 0.0;
 }
 
-bool FilmTrack::solve_step(RingFilm& film, RingFilmInputs& in, double base, double beta_H,
-                           double h, FilmNode& out) {
+bool FilmTrack::solve_step(RingFilm& film, RingFilmInputs& in, double base, double beta_H, double h,
+                           FilmNode& out) {
   const double sigma = film.parameters().asperity.sigma_m;
   // The iterates stay within the film's range: no deeper than kDeepest sigma into the
   // asperities (their pressure there exceeds any ring's load) and no farther than the
@@ -180,8 +184,8 @@ void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>
     // / 2: a conservative stand-in for BDF2's own, O(h''' H^3), while |h'''| H < |h''|), in
     // units of kStepTolerance x (|h| + sigma); the next step is sized for 1 (error ~ H^2),
     // a step above 4 is taken again shorter.
-    double err = 0.5 * std::abs(n.h_min_m - predicted) /
-                 (kStepTolerance * (std::abs(n.h_min_m) + sigma));
+    double err =
+        0.5 * std::abs(n.h_min_m - predicted) / (kStepTolerance * (std::abs(n.h_min_m) + sigma));
     // The cycle takes the film's axial force (shear + pressure) and its centre of load
     // between the nodes as the chords of their values, and the gas pressures and the
     // sliding speed move both even where h is steady (around firing TDC): their chord errors,
@@ -204,10 +208,10 @@ void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>
       };
       auto moment = [&](const FilmNode& m) { return (m.result.load_centre_z_m - z0) * load(m); };
       const double Fn = axial(n);
-      err = std::max({err,
-                      chord(Fn, axial(a), axial(b)) / (kOutputTolerance * (std::abs(Fn) + 1.0)),
-                      chord(moment(n), moment(a), moment(b)) /
-                          (kOutputTolerance * width * (std::abs(load(n)) + 1.0))});
+      err =
+          std::max({err, chord(Fn, axial(a), axial(b)) / (kOutputTolerance * (std::abs(Fn) + 1.0)),
+                    chord(moment(n), moment(a), moment(b)) /
+                        (kOutputTolerance * width * (std::abs(load(n)) + 1.0))});
     }
     const bool shortest = H <= kShortestStep * step_;
     if ((!converged || err > 4.0) && !shortest) {

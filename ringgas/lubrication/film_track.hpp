@@ -84,7 +84,7 @@ class FilmTrack {
   long count_ = 0;  // nodes made since the start
   double t0_ = 0.0, step_ = 0.0, kept_ = 0.0;
   double next_step_ = 0.0;  // the step the error estimate asks for next
-  double dV_dh_ = 0.0;  // the last converged secant slope of V(h) [1/s]
+  double dV_dh_ = 0.0;      // the last converged secant slope of V(h) [1/s]
 };
 
 }  // namespace ringtwist::ringgas::lube

@@ -206,8 +206,7 @@ TEST(LubricatedCycle, NoRingStaysSeatedWhileItsForcePullsItOff) {
       if (!m.layout().has_motion(k)) continue;
       const PackRing& pr = m.rings()[k];
       const double Q_up = adhesion_force_N(pr.spec->adhesion_factor, pr.upper_film.wetted_area_m2);
-      const double Q_low =
-          adhesion_force_N(pr.spec->adhesion_factor, pr.lower_film.wetted_area_m2);
+      const double Q_low = adhesion_force_N(pr.spec->adhesion_factor, pr.lower_film.wetted_area_m2);
       for (const CycleRow& row : r.rows) {
         const RingState& s = row.rings[k];
         const double F = s.axial_force_N, margin = 1e-3 * std::abs(F) + 1e-9;
