@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/number_text.hpp"
 #include "io/csv_text.hpp"
 #include "io/point_json.hpp"
 #include "io/ring_position_io.hpp"
@@ -106,8 +107,14 @@ nlohmann::json cycle_summary_json(const ringgas::EngineCase& e, const ringgas::C
     j["rings"][k]["fmep_Pa"] = r.fmep_Pa[k];
   }
   j["manifold_pressure_Pa"] = e.manifold_pressure_Pa;
-  j["friction_model"] = e.lubrication.enabled ? "ring-face oil film (docs/lubrication.md)"
-                                              : "empirical, Ejakov 1998 Eq. 12-13";
+  std::string friction_model = "empirical, Ejakov 1998 Eq. 12-13";
+  if (e.lubrication.enabled)
+    friction_model = e.lubrication.staggered_film
+                         ? "ring-face oil film, staggered on " +
+                               number_text(e.lubrication.film_step_deg) +
+                               "-deg steps (docs/lubrication.md)"
+                         : "ring-face oil film, monolithic (docs/lubrication.md)";
+  j["friction_model"] = friction_model;
   double pack_power = 0, pack_fmep = 0;
   for (std::size_t k = 0; k < e.rings.size(); ++k) {
     pack_power += r.friction_power_W[k];
