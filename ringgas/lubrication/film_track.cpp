@@ -15,8 +15,11 @@ constexpr double kDeepest = 6.0;  // sigma
 constexpr double kStepTolerance = 2e-3;
 constexpr double kOutputTolerance = 1e-2;
 constexpr double kShortestStep = 1.0 / 4096.0;
-// Newton's tolerance on h_min: 1e-5 of (sigma + |h|), 1/200 of the step's error tolerance.
-constexpr double kNewtonTolerance = 1e-5;
+// Newton's tolerance on h_min: 1e-6 of (sigma + |h|). Where nothing restores h (a flat
+// face's squeeze film near its balance) the stopping errors add up over the steps: with 1e-5
+// the base 5.4 L case's oil ring (lubrication on) lost 0.2 % of its friction power at 0.5-deg
+// steps, and more at shorter ones.
+constexpr double kNewtonTolerance = 1e-6;
 
 FilmTrackValues values_of(const FilmNode& n) {
   const RingFilmResult& r = n.result;
@@ -115,7 +118,12 @@ bool FilmTrack::solve_step(RingFilm& film, RingFilmInputs& in, double base, doub
       }
     }
     const double tol = kNewtonTolerance * (sigma + std::abs(h));
-    if (std::abs(r) / judge <= tol) return accept(h, res, true);
+    // Accepted: h with the last Newton correction applied (free: no solve), so that the
+    // iteration's stopping error does not add up over the steps where nothing restores h (the
+    // base 5.4 L case's oil ring, a flat face in mixed lubrication, drifted by 5 % of h over a
+    // cycle of 0.1-deg steps and lost 4 % of its friction power without it); the film result
+    // is that of h.
+    if (std::abs(r) / judge <= tol) return accept(h - r / slope, res, true);
     if (r < 0.0 && h > lo) {
       lo = h;
       r_lo = r;
@@ -127,8 +135,9 @@ bool FilmTrack::solve_step(RingFilm& film, RingFilmInputs& in, double base, doub
       res_hi = res;
     }
     const bool bracketed = std::isfinite(lo) && std::isfinite(hi);
-    if (bracketed && hi - lo <= tol)
+    if (bracketed && hi - lo <= tol) {
       return -r_lo <= r_hi ? accept(lo, res_lo, false) : accept(hi, res_hi, false);
+    }
     double next = std::clamp(h - r / slope, h_lowest, h_highest);
     if (next == h) next = r > 0.0 ? std::max(h_lowest, h - tol) : std::min(h_highest, h + tol);
     if (bracketed && (!(next > lo && next < hi) || hi - lo > 0.5 * width)) next = 0.5 * (lo + hi);

@@ -63,10 +63,10 @@ TEST(LubricatedCycle, RunsAcrossTheSpeedRange) {
 // (h_min a CVODE state, every right-hand side solving every film; at these speeds within
 // 5e-5 of the same run at a relative tolerance of 1e-8), at 2000 rpm and at 5000 rpm, where
 // the top and second rings collapse near firing TDC, leave the liner and return within ~2
-// deg: blow-by within 1e-3 (measured 1.7e-4 and 1.2e-4; ~9e-3 at 5000 rpm before the step
+// deg: blow-by within 1e-3 (measured 2.3e-4 and 7.5e-4; ~9e-3 at 5000 rpm before the step
 // control took the chord of the film's centre of load into account), each ring's friction
-// power within 2e-3 (measured <= 5.8e-4) and thinnest film within 1e-2 of (|h| + sigma)
-// (measured <= 1.5e-3).
+// power within 2e-3 (measured <= 6.9e-4) and thinnest film within 1e-2 of (|h| + sigma)
+// (measured <= 1.4e-3).
 TEST(LubricatedCycle, StaggeredFilmAgreesWithTheMonolithicOne) {
   const double sigma = lube::combined_roughness_m(0.2e-6, 0.3e-6);
   for (double rpm : {2000.0, 5000.0}) {
@@ -93,9 +93,31 @@ TEST(LubricatedCycle, StaggeredFilmAgreesWithTheMonolithicOne) {
   }
 }
 
+// The shipped engine with the film switched on and nothing else: its oil ring's face is flat
+// across the rails, its film sits near its balance in mixed lubrication (0.64 um, 1.8 sigma)
+// with nothing restoring h, so every step's Newton stopping error used to add up: at 0.5-deg
+// steps the oil ring's friction power came out 0.7 % below the monolithic film's, at 0.1 deg
+// 4 %. Now within 2e-3 at both (measured -2e-5 and -7e-5).
+TEST(LubricatedCycle, StaggeredFilmDoesNotDriftOnAFlatFace) {
+  EngineCase e = test::shipped_engine();
+  e.lubrication.enabled = true;
+  e.lubrication.staggered_film = false;
+  const CycleResult mono = run_cycles(e);
+  e.lubrication.staggered_film = true;
+  for (double step : {0.5, 0.1}) {
+    e.lubrication.film_step_deg = step;
+    const CycleResult st = run_cycles(e);
+    ASSERT_TRUE(st.converged && mono.converged) << step;
+    for (std::size_t k = 0; k < 3; ++k)
+      EXPECT_NEAR(st.friction_power_W[k] / mono.friction_power_W[k], 1.0, 2e-3) << step << k;
+    std::printf("film step %.1f deg: oil ring power %+.1e\n", step,
+                st.friction_power_W[2] / mono.friction_power_W[2] - 1.0);
+  }
+}
+
 // A run over part of the cycle (as the deactivation study's, from 360 to 720 deg) starts its
 // staggered films at its own first angle: from the same state, the friction power of that half
-// agrees with the monolithic film's within 2e-3 (measured <= 2.5e-4) and the films' end state
+// agrees with the monolithic film's within 2e-3 (measured <= 7.3e-5) and the films' end state
 // h_min / sigma within 1e-2 of (|y| + 1) (measured <= 2.2e-3).
 TEST(LubricatedCycle, StaggeredFilmStartsAtAPartCyclesFirstAngle) {
   EngineCase e = lubricated();
