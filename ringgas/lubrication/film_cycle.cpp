@@ -72,6 +72,18 @@ void validate_setup(const FilmCycleSetup& s, const FilmCycleRing& r) {
     throw std::invalid_argument("run_film_cycle: staggered step in [0, 2] deg (0: CVODE)");
 }
 
+// The output sample at time t [s] (crank angle deg) with the film at h [m].
+FilmCycleSample sample_at(FilmCycleSystem& sys, double t, double h, double deg) {
+  const RingFilmInputs in = sys.inputs(t, h);
+  FilmCycleSample smp;
+  smp.crank_deg = deg;
+  smp.sliding_velocity_m_s = in.sliding_velocity_m_s;
+  smp.viscosity_Pa_s = in.viscosity_Pa_s;
+  smp.radial_load_N_per_m = in.radial_load_N_per_m;
+  smp.film = sys.film().film_rates(in);
+  return smp;
+}
+
 // One cycle of the staggered film from y = h_min / sigma at 0 deg: the output samples, the
 // friction work [J] (trapezoidal on them) and y at the cycle's end.
 double staggered_cycle(const FilmCycleSetup& s, const FilmCycleRing& r, FilmCycleSystem& sys,
@@ -85,14 +97,8 @@ double staggered_cycle(const FilmCycleSetup& s, const FilmCycleRing& r, FilmCycl
     const double t = period_s * k / steps;
     while (track.last_time_s() < t)
       track.step(sys.film(), [&sys](double T) { return sys.inputs(T, 0.0); });
-    const RingFilmInputs in = sys.inputs(t, track.at(t).h_min_m);
-    FilmCycleSample smp;
-    smp.crank_deg = 720.0 * k / steps;
-    smp.sliding_velocity_m_s = in.sliding_velocity_m_s;
-    smp.viscosity_Pa_s = in.viscosity_Pa_s;
-    smp.radial_load_N_per_m = in.radial_load_N_per_m;
-    smp.film = sys.film().film_rates(in);
-    const double power = smp.film.friction_power_W_per_m(in.sliding_velocity_m_s) * kPi * s.bore_m;
+    const FilmCycleSample smp = sample_at(sys, t, track.at(t).h_min_m, 720.0 * k / steps);
+    const double power = smp.film.friction_power_W_per_m(smp.sliding_velocity_m_s) * kPi * s.bore_m;
     if (k > 0) work += 0.5 * (power + last_power) * period_s / steps;
     last_power = power;
     samples.push_back(smp);
@@ -100,7 +106,6 @@ double staggered_cycle(const FilmCycleSetup& s, const FilmCycleRing& r, FilmCycl
   y = track.at(period_s).h_min_m / sigma;
   return work;
 }
-
 }  // namespace
 
 FilmCycleResult run_film_cycle(const FilmCycleSetup& s, const FilmCycleRing& r) {
@@ -118,42 +123,26 @@ FilmCycleResult run_film_cycle(const FilmCycleSetup& s, const FilmCycleRing& r) 
   OdeIntegrator ode(sys, o, 0.0, y);
   FilmCycleResult res;
   const int steps = static_cast<int>(std::round(720.0 / s.output_step_deg));
-  for (int c = 1; c <= s.max_cycles && s.staggered_step_deg > 0.0; ++c) {
+  for (int c = 1; c <= s.max_cycles; ++c) {
     res.samples.clear();
     double y_end = y[0];
-    res.friction_work_J = staggered_cycle(s, r, sys, steps, T, y_end, res.samples);
+    if (s.staggered_step_deg > 0.0) {
+      res.friction_work_J = staggered_cycle(s, r, sys, steps, T, y_end, res.samples);
+    } else {
+      ode.reset(0.0, y);
+      ode.set_stop_time(T);
+      for (int k = 0; k <= steps; ++k) {
+        const double t = std::min(T * k / steps, T);
+        const std::vector<double>& yk = k == 0 ? y : ode.advance_to(t);
+        res.samples.push_back(sample_at(sys, t, sigma * yk[0], 720.0 * k / steps));
+      }
+      y_end = ode.state()[0];
+      res.friction_work_J = ode.state()[1];
+    }
     res.cycles = c;
     const bool periodic =
         std::abs(y_end - y[0]) < s.periodic_tolerance * std::max(std::abs(y_end), 1.0);
     y = {y_end, 0.0};
-    if (periodic) {
-      res.converged = true;
-      break;
-    }
-  }
-  for (int c = 1; c <= s.max_cycles && s.staggered_step_deg == 0.0; ++c) {
-    ode.reset(0.0, y);
-    ode.set_stop_time(T);
-    res.samples.clear();
-    for (int k = 0; k <= steps; ++k) {
-      const double t = std::min(T * k / steps, T);
-      const std::vector<double>& yk = k == 0 ? y : ode.advance_to(t);
-      const double h = sigma * yk[0];
-      FilmCycleSample smp;
-      const RingFilmInputs in = sys.inputs(t, h);
-      smp.crank_deg = 720.0 * k / steps;
-      smp.sliding_velocity_m_s = in.sliding_velocity_m_s;
-      smp.viscosity_Pa_s = in.viscosity_Pa_s;
-      smp.radial_load_N_per_m = in.radial_load_N_per_m;
-      smp.film = sys.film().film_rates(in);
-      res.samples.push_back(smp);
-    }
-    const std::vector<double>& ye = ode.state();
-    res.cycles = c;
-    res.friction_work_J = ye[1];
-    const bool periodic =
-        std::abs(ye[0] - y[0]) < s.periodic_tolerance * std::max(std::abs(ye[0]), 1.0);
-    y = {ye[0], 0.0};
     if (periodic) {
       res.converged = true;
       break;
