@@ -179,18 +179,54 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
         L.twisting_moment_Nm + liner_reaction_moment_Nm(pr.geometry, -L.inward_line_load_N_per_m,
                                                         pr.tension_line_load_N_m);
     double friction = 0.0;
-    if (layout_.has_film(k) && film_tracked(k, t)) {
-      // The staggered film (film_track.hpp): between its nodes, its boundary friction with
-      // the sliding velocity of now. Nodes are made as the integrator first asks for them
-      // (from the samples of past step ends alone, so the film it sees does not depend on
-      // when they are made).
-      if (t > tracks_[k].last_time_s()) extend_film(k, t);
-      const lube::FilmTrackValues fv = tracks_[k].at(t);
-      const lube::RingFilmParameters& fp = pr.film->parameters();
-      const double shear = fv.hydrodynamic_friction_N_per_m -
-                           fp.asperity.boundary_friction * fv.asperity_load_N_per_m *
-                               std::tanh(st.sliding_velocity_m_s / fp.friction_velocity_m_s);
-      const double W = pr.tension_line_load_N_m - L.inward_line_load_N_per_m;
+    if (layout_.has_film(k)) {
+      // The face's oil film (docs/lubrication.md): its friction replaces Eq. 12-13, and the
+      // liner's reaction moves from the contact point to the film's centre of load.
+      const int f = layout_.ring_film[k];
+      lube::FilmTrackValues fv;
+      double shear = 0.0, W = 0.0;  // the face's friction [N/m], up +; the radial load
+      if (film_tracked(k, t)) {
+        // The staggered film (film_track.hpp): between its nodes, its boundary friction with
+        // the sliding velocity of now. Nodes are made as the integrator first asks for them
+        // (from the samples of past step ends alone, so the film it sees does not depend on
+        // when they are made). Its CVODE component stays constant.
+        if (t > tracks_[k].last_time_s()) extend_film(k, t);
+        fv = tracks_[k].at(t);
+        fv.dh_min_dt_m_s = 0.0;
+        const lube::RingFilmParameters& fp = pr.film->parameters();
+        shear = fv.hydrodynamic_friction_N_per_m -
+                fp.asperity.boundary_friction * fv.asperity_load_N_per_m *
+                    std::tanh(st.sliding_velocity_m_s / fp.friction_velocity_m_s);
+        W = pr.tension_line_load_N_m - L.inward_line_load_N_per_m;
+      } else {
+        const lube::RingFilmInputs in =
+            film_inputs(k, s_down, v_down, pr.roughness_m * y[f], v, L.inward_line_load_N_per_m);
+        lube::RingFilmResult fr;
+        try {
+          // roots() after a step (motion_only) sees the step's final state, one Newton
+          // correction away from the last right-hand side at the same time: it takes that
+          // evaluation's film instead of solving its own (the friction differs by the
+          // correction's effect; event times move by that over dF/dt, and an ensemble of
+          // perturbed runs shows blow-by and friction errors against a 1e-9 reference no
+          // larger than without: docs/lubrication.md "Cost"). At any other time (the root
+          // search inside a step, after an event) the film is solved.
+          FilmMemory& mem = film_memory_[k];
+          if (motion_only && mem.t == t) {
+            fr = mem.result;
+          } else {
+            fr = lube::film_rates(*pr.film, in);
+            if (dydt) {  // a right-hand side (not an output row or a root check)
+              mem.t = t;
+              mem.result = fr;
+            }
+          }
+        } catch (const std::runtime_error& ex) {
+          film_failed(k, t, in.h_min_m, ex);
+        }
+        fv = lube::film_values(fr);
+        shear = fr.friction_N_per_m();
+        W = in.radial_load_N_per_m;
+      }
       friction = (shear + fv.pressure_axial_N_per_m) * pr.contact_line_m;
       M += shear * pr.contact_line_m * pr.contact_lever_m +
            (fv.load_centre_z_m - pr.geometry.liner_contact.y()) * W * pr.contact_line_m;
@@ -198,44 +234,7 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
       st.film_hydrodynamic_load_N_m = fv.hydrodynamic_load_N_per_m;
       st.film_asperity_load_N_m = fv.asperity_load_N_per_m;
       st.film_wetted_width_m = fv.wetted_width_m;
-      if (dydt) dydt[layout_.ring_film[k]] = 0.0;
-    } else if (layout_.has_film(k)) {
-      // The face's oil film (docs/lubrication.md): its friction replaces Eq. 12-13, and the
-      // liner's reaction moves from the contact point to the film's centre of load.
-      const int f = layout_.ring_film[k];
-      const lube::RingFilmInputs in =
-          film_inputs(k, s_down, v_down, pr.roughness_m * y[f], v, L.inward_line_load_N_per_m);
-      lube::RingFilmResult fr;
-      try {
-        // roots() after a step (motion_only) sees the step's final state, one Newton
-        // correction away from the last right-hand side at the same time: it takes that
-        // evaluation's film instead of solving its own (the friction differs by the
-        // correction's effect; event times move by that over dF/dt, and an ensemble of
-        // perturbed runs shows blow-by and friction errors against a 1e-9 reference no larger
-        // than without: docs/lubrication.md "Cost"). At any other time (the root search
-        // inside a step, after an event) the film is solved.
-        FilmMemory& mem = film_memory_[k];
-        if (motion_only && mem.t == t) {
-          fr = mem.result;
-        } else {
-          fr = lube::film_rates(*pr.film, in);
-          if (dydt) {  // a right-hand side (not an output row or a root check)
-            mem.t = t;
-            mem.result = fr;
-          }
-        }
-      } catch (const std::runtime_error& ex) {
-        film_failed(k, t, in.h_min_m, ex);
-      }
-      friction = (fr.friction_N_per_m() + fr.pressure_axial_N_per_m) * pr.contact_line_m;
-      M += fr.friction_N_per_m() * pr.contact_line_m * pr.contact_lever_m +
-           (fr.load_centre_z_m - pr.geometry.liner_contact.y()) * in.radial_load_N_per_m *
-               pr.contact_line_m;
-      st.film_h_min_m = fr.h_min_m;
-      st.film_hydrodynamic_load_N_m = fr.hydrodynamic_load_N_per_m;
-      st.film_asperity_load_N_m = fr.asperity_load_N_per_m;
-      st.film_wetted_width_m = fr.wetted_width_m;
-      if (dydt) dydt[f] = fr.dh_min_dt_m_s / pr.roughness_m;
+      if (dydt) dydt[f] = fv.dh_min_dt_m_s / pr.roughness_m;
     } else {
       const double p_net = pr.tension_pressure_Pa + pg - 0.5 * (pa + pb);
       friction = liner_friction_N(e_.bore_m, r.ring.section.height_m, e_.oil_viscosity_Pa_s, p_net,

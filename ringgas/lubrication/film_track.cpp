@@ -22,15 +22,9 @@ constexpr double kShortestStep = 1.0 / 4096.0;
 constexpr double kNewtonTolerance = 1e-6;
 
 FilmTrackValues values_of(const FilmNode& n) {
-  const RingFilmResult& r = n.result;
-  return {n.h_min_m,
-          r.dh_min_dt_m_s,
-          r.hydrodynamic_load_N_per_m,
-          r.asperity_load_N_per_m,
-          r.hydrodynamic_friction_N_per_m,
-          r.pressure_axial_N_per_m,
-          r.load_centre_z_m,
-          r.wetted_width_m};
+  FilmTrackValues v = film_values(n.result);
+  v.h_min_m = n.h_min_m;  // the node's state (the result is that of the last Newton iterate)
+  return v;
 }
 
 FilmTrackValues blend(const FilmTrackValues& a, const FilmTrackValues& b, double w) {
@@ -45,6 +39,17 @@ FilmTrackValues blend(const FilmTrackValues& a, const FilmTrackValues& b, double
           mix(a.wetted_width_m, b.wetted_width_m)};
 }
 }  // namespace
+
+FilmTrackValues film_values(const RingFilmResult& r) {
+  return {r.h_min_m,
+          r.dh_min_dt_m_s,
+          r.hydrodynamic_load_N_per_m,
+          r.asperity_load_N_per_m,
+          r.hydrodynamic_friction_N_per_m,
+          r.pressure_axial_N_per_m,
+          r.load_centre_z_m,
+          r.wetted_width_m};
+}
 
 double FilmTrack::first_time_s() const {
   return nodes_.front().t_s;

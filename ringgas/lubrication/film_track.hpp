@@ -53,6 +53,10 @@ struct FilmTrackValues {
   double wetted_width_m = 0.0;
 };
 
+/// The values of a film result (its h_min, rate, loads, shear, pressure force, centre of load,
+/// wetted width).
+FilmTrackValues film_values(const RingFilmResult& r);
+
 class FilmTrack {
  public:
   /// Starts at time t [s] from h_min [m] with the film's inputs there (in.h_min_m is ignored):
