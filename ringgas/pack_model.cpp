@@ -493,10 +493,12 @@ bool PackModel::film_tracked(std::size_t k, double t) const {
 
 void PackModel::sample_films(double t, const double* y) {
   // Its own pressures: node_pressures() stays the last evaluate()'s.
-  std::vector<double> bp = boundary_p_, p, T;
+  std::vector<double>& bp = sample_boundary_p_;
+  std::vector<double>& p = sample_p_;
+  bp = boundary_p_;
   bp[chamber_] = chamber_trace_.pressure_Pa(omega_ * t * 180.0 / kPi);
   bp[crankcase_] = e_.crankcase_pressure_Pa;
-  net_.node_states(y, bp, p, T);
+  net_.node_states(y, bp, p, sample_T_);
   for (std::size_t k = 0; k < rings_.size(); ++k) {
     const PackRing& pr = rings_[k];
     const FaceLoads L = pr.face_loads({p[pr.above], p[pr.below], p[pr.behind]});

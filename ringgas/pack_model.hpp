@@ -179,6 +179,7 @@ class PackModel : public OdeSystem {
   double restart_t_ = -1.0;  // the last restart's time
   std::vector<lube::FilmTrack> tracks_;
   std::vector<std::vector<FilmSample>> samples_;
+  std::vector<double> sample_boundary_p_, sample_p_, sample_T_;  // sample_films()' workspace
   void sample_films(double t, const double* y);
   lube::RingFilmInputs predicted_film_inputs(std::size_t k, double t) const;
   void extend_film(std::size_t k, double t_ahead);

@@ -203,15 +203,14 @@ void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>
     // The cycle takes the film's axial force (shear + pressure) and its centre of load
     // between the nodes as the chords of their values, and the gas pressures and the
     // sliding speed move both even where h is steady (around firing TDC): their chord errors,
-    // ~1/8 of their distance from the line through the last two nodes, within
-    // units of kOutputTolerance x (|F| + 1 N/m) and x the face's width (|W| + 1 N/m) (the
-    // load's moment about the face's bottom). The load centre's chord is what the blow-by at 5000
+    // ~1/8 of their distance from the line through the last two nodes, in units of
+    // kOutputTolerance x (|F| + 1 N/m) and x the face's width (|W| + 1 N/m) (the load's
+    // moment about the face's bottom). The load centre's chord is what the blow-by at 5000
     // rpm is sensitive to: without this control it was 0.9 % off, 0.06 % with it.
     if (count_ >= 2) {
       const FilmNode& b = node(1);
-      const double ratio = H / (a.t_s - b.t_s);
-      auto chord = [ratio](double fn, double fa, double fb) {
-        return 0.125 * std::abs(fn - (fa + ratio * (fa - fb)));
+      auto chord = [w](double fn, double fa, double fb) {
+        return 0.125 * std::abs(fn - (fa + w * (fa - fb)));
       };
       auto axial = [](const FilmNode& m) {
         return m.result.hydrodynamic_friction_N_per_m + m.result.pressure_axial_N_per_m;
@@ -249,8 +248,7 @@ void FilmTrack::step(RingFilm& film, const std::function<RingFilmInputs(double)>
     // let the top ring's film on a prescribed cycle err by 1e-2 of (|h| + sigma) instead of
     // 1.2e-3, FilmCycle.StaggeredFilmFollowsTheCvodeFilm).
     const double factor = err > 0.0 ? std::clamp(0.9 / std::sqrt(err), 0.2, 2.0) : 2.0;
-    next_step_ = H * factor;
-    next_step_ = std::max(next_step_, kShortestStep * step_);
+    next_step_ = std::max(H * factor, kShortestStep * step_);
     return;
   }
 }
