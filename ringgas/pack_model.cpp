@@ -104,9 +104,10 @@ std::vector<double> PackModel::initial_state() {
     for (std::size_t k = 0; k < rings_.size(); ++k) {
       const PackRing& pr = rings_[k];
       const FaceLoads L = pr.face_loads({p_[pr.above], p_[pr.below], p_[pr.behind]});
-      const lube::RingFilmResult fr =
-          lube::solve_ring_film(*pr.film, film_inputs(k, piston_distance_m(e_.crank, 0.0), 0.0, 0.0,
-                                                      0.0, L.inward_line_load_N_per_m));
+      const lube::RingFilmResult fr = lube::solve_ring_film(
+          *pr.film,
+          film_inputs(k, piston_distance_m(e_.crank, 0.0), 0.0, 0.0, p_[pr.above], p_[pr.below],
+                      pr.tension_line_load_N_m - L.inward_line_load_N_per_m));
       y[layout_.ring_film[k]] = fr.h_min_m / pr.roughness_m;
     }
   }
@@ -200,7 +201,8 @@ void PackModel::evaluate(double t, const double* y, double* dydt, std::vector<do
         W = pr.tension_line_load_N_m - L.inward_line_load_N_per_m;
       } else {
         const lube::RingFilmInputs in =
-            film_inputs(k, s_down, v_down, pr.roughness_m * y[f], v, L.inward_line_load_N_per_m);
+            film_inputs(k, s_down, st.sliding_velocity_m_s, pr.roughness_m * y[f], pa, pb,
+                        pr.tension_line_load_N_m - L.inward_line_load_N_per_m);
         lube::RingFilmResult fr;
         try {
           // roots() after a step (motion_only) sees the step's final state, one Newton
@@ -444,16 +446,16 @@ void PackModel::set_geometry(PackRing& pr, std::size_t k) {
   }
 }
 
-lube::RingFilmInputs PackModel::film_inputs(std::size_t k, double s_m, double v_down_m_s,
-                                            double h_min_m, double v_ring_m_s,
-                                            double inward_line_load_N_m) {
+lube::RingFilmInputs PackModel::film_inputs(std::size_t k, double s_m, double sliding_m_s,
+                                            double h_min_m, double p_above_Pa, double p_below_Pa,
+                                            double radial_load_N_per_m) {
   const PackRing& pr = rings_[k];
   lube::RingFilmInputs in;
   in.h_min_m = h_min_m;
-  in.sliding_velocity_m_s = -v_down_m_s + v_ring_m_s;
-  in.p_above_Pa = p_[pr.above];
-  in.p_below_Pa = p_[pr.below];
-  in.radial_load_N_per_m = pr.tension_line_load_N_m - inward_line_load_N_m;
+  in.sliding_velocity_m_s = sliding_m_s;
+  in.p_above_Pa = p_above_Pa;
+  in.p_below_Pa = p_below_Pa;
+  in.radial_load_N_per_m = radial_load_N_per_m;
   // The liner temperature where the ring is; the viscosity kept for the same position (the
   // Newton iterations and Jacobian columns of one time).
   const double x = s_m + pr.spec->depth_below_top_ring_m;
@@ -512,7 +514,7 @@ void PackModel::sample_films(double t, const double* y) {
   }
 }
 
-lube::RingFilmInputs PackModel::predicted_film_inputs(std::size_t k, double t) const {
+lube::RingFilmInputs PackModel::predicted_film_inputs(std::size_t k, double t) {
   // Linear in t through the newest sample and the newest one at least a quarter film step
   // before it (or the oldest kept); the groove velocity held (it jumps at impacts).
   const std::vector<FilmSample>& v = samples_[k];
@@ -525,17 +527,11 @@ lube::RingFilmInputs PackModel::predicted_film_inputs(std::size_t k, double t) c
     }
   const double w = b.t > a->t ? (t - b.t) / (b.t - a->t) : 0.0;
   auto ahead = [w](double x0, double x1) { return x1 + w * (x1 - x0); };
-  const PackRing& pr = rings_[k];
   const double theta = omega_ * t;
-  lube::RingFilmInputs in;
-  in.sliding_velocity_m_s = -omega_ * piston_distance_d1(e_.crank, theta) + b.v_ring_m_s;
-  in.p_above_Pa = ahead(a->p_above_Pa, b.p_above_Pa);
-  in.p_below_Pa = ahead(a->p_below_Pa, b.p_below_Pa);
-  in.radial_load_N_per_m = ahead(a->load_N_per_m, b.load_N_per_m);
-  const double x = piston_distance_m(e_.crank, theta) + pr.spec->depth_below_top_ring_m;
-  in.viscosity_Pa_s = lube::viscosity_Pa_s(e_.lubrication.oil, liner_temperature_.at(x));
-  in.supply_film_m = e_.lubrication.supply_film_m;
-  return in;
+  return film_inputs(k, piston_distance_m(e_.crank, theta),
+                     -omega_ * piston_distance_d1(e_.crank, theta) + b.v_ring_m_s, 0.0,
+                     ahead(a->p_above_Pa, b.p_above_Pa), ahead(a->p_below_Pa, b.p_below_Pa),
+                     ahead(a->load_N_per_m, b.load_N_per_m));
 }
 
 void PackModel::extend_film(std::size_t k, double t_ahead) {

@@ -154,10 +154,12 @@ class PackModel : public OdeSystem {
 
  private:
   void set_geometry(PackRing& pr, std::size_t k);
-  /// The face film's inputs of ring k at time t [s] (the pressures of the last node_states()).
-  /// `s_m` and `v_down_m_s`: the piston's distance from TDC and its downward velocity at t.
-  lube::RingFilmInputs film_inputs(std::size_t k, double s_m, double v_down_m_s, double h_min_m,
-                                   double v_ring_m_s, double inward_line_load_N_m);
+  /// The face film's inputs of ring k with the piston at `s_m` from TDC (the liner's
+  /// temperature there sets the viscosity), sliding at `sliding_m_s` (up +), the lands'
+  /// pressures and the radial load W = q_t - q_in.
+  lube::RingFilmInputs film_inputs(std::size_t k, double s_m, double sliding_m_s,
+                                   double h_min_m, double p_above_Pa, double p_below_Pa,
+                                   double radial_load_N_per_m);
 
   // Per ring: the oil viscosity at the last liner position (film_inputs()), and the film's
   // last result with the time it was computed for (roots() reuses it, see evaluate()).
@@ -181,7 +183,7 @@ class PackModel : public OdeSystem {
   std::vector<std::vector<FilmSample>> samples_;
   std::vector<double> sample_boundary_p_, sample_p_, sample_T_;  // sample_films()' workspace
   void sample_films(double t, const double* y);
-  lube::RingFilmInputs predicted_film_inputs(std::size_t k, double t) const;
+  lube::RingFilmInputs predicted_film_inputs(std::size_t k, double t);
   void extend_film(std::size_t k, double t_ahead);
   [[nodiscard]] bool film_tracked(std::size_t k, double t) const;
   [[noreturn]] void film_failed(std::size_t k, double t, double h_min_m,
