@@ -60,8 +60,9 @@ TEST(LubricatedCycle, RunsAcrossTheSpeedRange) {
 
 // The staggered film (the default: each ring's h_min on its own 0.5-deg steps, the cycle
 // interpolating its forces; ringgas/lubrication/film_track.hpp) against the monolithic one
-// (h_min a CVODE state, every right-hand side solving every film; at these speeds within
-// 5e-5 of the same run at a relative tolerance of 1e-8), at 2000 rpm and at 5000 rpm, where
+// (h_min a CVODE state, every right-hand side solving every film; at these speeds its blow-by
+// and powers within 2e-5, its thinnest films within 5e-4, of the same run at a relative
+// tolerance of 1e-8: docs/lubrication.md "Staggered film"), at 2000 rpm and at 5000 rpm, where
 // the top and second rings collapse near firing TDC, leave the liner and return within ~2
 // deg: blow-by within 1e-3 (measured 2.3e-4 and 7.5e-4; ~9e-3 at 5000 rpm before the step
 // control took the chord of the film's centre of load into account), each ring's friction
